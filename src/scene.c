@@ -267,8 +267,10 @@ static double total_energy(const run *x)
 }
 
 /* Step to time t_target, sampling the linearisation error about
- * SAMPLES_PER_TAU times per tau. Fixed-step methods take whole steps of dt
- * (the last time is within dt/2 of t_target); adaptive ones land on it. */
+ * SAMPLES_PER_TAU times per tau, and land on t_target exactly: fixed-step
+ * methods take whole steps of dt and a last shorter one (grn_sim_advance_to).
+ * Landing matters where the partition still moves: rounding t_end to the
+ * step grid would shift gamma_T by its rate times up to dt/2. */
 static int advance_sampled(run *x, double t_target)
 {
     double t, dt;
@@ -287,7 +289,7 @@ static int advance_sampled(run *x, double t_target)
         return GRN_OK;
     }
     double left = (t_target - t) / dt;
-    unsigned long long n = left > 0.0 ? (unsigned long long)llround(left) : 0;
+    unsigned long long n = left > 0.0 ? (unsigned long long)floor(left) : 0;
     unsigned long long stride = (unsigned long long)llround(chunk / dt);
     stride = stride ? stride : 1;
     while (n > 0) {
@@ -298,7 +300,10 @@ static int advance_sampled(run *x, double t_target)
         sample_linearisation(x);
         n -= k;
     }
-    return GRN_OK;
+    int rc = grn_sim_advance_to(x->sim, t_target);
+    if (rc == GRN_OK)
+        sample_linearisation(x);
+    return rc;
 }
 
 /* Step 1: strike and wait for the maximum at the timing grain. */

@@ -6,6 +6,7 @@
  *
  * Where a tolerance is not round-off it is derived in the test's comment.
  */
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -108,8 +109,8 @@ static void check_clean(const grn_scene_result *r)
     assert_below(fabs(r->tail_exchange), NOTHING_ARRIVED);
     assert_true(r->leading_fraction > 0.99 && r->leading_fraction < 1.0);
     assert_true(r->t_end > r->t0 && r->t0 > 0.0);
-    /* whole steps of dt = 1e-9 s: the last one lands within dt/2 */
-    assert_near(r->t_end - r->t0, GRN_SCENE_SETTLE_TAU * r->tau, 0.5e-9 + 1e-15);
+    /* the protocol lands on t0 + settle_tau tau (a last shorter step) */
+    assert_near(r->t_end - r->t0, GRN_SCENE_SETTLE_TAU * r->tau, 4.0 * DBL_EPSILON * r->t_end);
 }
 
 static void test_bookkeeping_both_directions(void **state)
@@ -202,6 +203,37 @@ static void test_dt_convergence(void **state)
         assert_near(coarse.gamma_j, fine.gamma_j, 1e-4);
         assert_below(fine.energy_error, coarse.energy_error);
     }
+}
+
+/*
+ * "-" at 85 degrees has not settled at t_end: gamma_T still moves by
+ * gamma_t_drift (0.09) per drift_tau, so ending on the step grid instead of
+ * at t0 + 75 tau would shift it by up to rate * dt / 2 (2e-4 at dt = tau/16).
+ * Landing exactly, two coarse sixth-order runs (dt = 1e-7 s and 3e-8 s, whose
+ * grids would round 75 tau differently) agree to their own error, below 1 % of that
+ * shift, and both end at t0 + 75 tau.
+ */
+static void test_lands_on_t_end_at_a_coarse_step(void **state)
+{
+    (void)state;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = build_y(85.0, &y);
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    o.scene = GRN_YJUNCTION_MINUS;
+    o.model = GRN_SCENE_MODEL_AXIAL;
+    o.integrator = grn_integrator_yoshida6;
+    grn_scene_result r[2] = {GRN_SCENE_RESULT_INIT, GRN_SCENE_RESULT_INIT};
+    const double dt[2] = {1e-7, 3e-8};
+    for (int k = 0; k < 2; k++) {
+        o.dt = dt[k];
+        assert_int_equal(grn_scene_measure(net, &y, &o, &r[k], NULL, 0), GRN_OK);
+        assert_near(r[k].t_end - r[k].t0, o.settle_tau * r[k].tau, 4.0 * DBL_EPSILON * r[k].t_end);
+    }
+    const double rate = fabs(r[1].gamma_t_drift) / (o.drift_tau * r[1].tau);
+    const double grid_shift = rate * 0.5 * dt[0];
+    assert_true(grid_shift > 1e-4);
+    assert_near(r[0].gamma_t, r[1].gamma_t, 0.01 * grid_shift);
+    grn_network_destroy(net);
 }
 
 /*
@@ -492,6 +524,7 @@ int main(void)
         cmocka_unit_test(test_energy_approaching_the_junction_is_reported),
         cmocka_unit_test(test_sixty_degrees_plus),
         cmocka_unit_test(test_dt_convergence),
+        cmocka_unit_test(test_lands_on_t_end_at_a_coarse_step),
         cmocka_unit_test(test_single_conserves_momentum_and_energy),
         cmocka_unit_test(test_auto_model),
         cmocka_unit_test(test_scale_invariance),
