@@ -1,7 +1,8 @@
 /*
- * Force kernels. Axial model: chain contacts form runs (consecutive dofs,
- * overlap z0 + q[k] - q[k+1]) evaluated by a tight loop; every other contact
- * is "general": z = z0 + sum_m c_m q[d_m] over at most four dofs, the
+ * Force kernels. Chain contacts form runs (sim_internal.h) evaluated by
+ * tight loops: in the axial model consecutive dofs with overlap
+ * z0 + q[k] - q[k+1], in the planar model consecutive grains in the plane.
+ * Every other contact is "general": z = z0 + sum_m c_m q[d_m] over at most four dofs, the
  * linearisation z = z0 - n.(u_j - u_i) of DESIGN section 4. Planar model:
  * z = z0 - (|s + du| - |s|), s the rest separation and du = u_j - u_i,
  * computed as (2 s.du + du.du) / (|s + du| + |s|) so that no round-off
@@ -16,17 +17,28 @@ static size_t min_size(size_t a, size_t b) { return a < b ? a : b; }
 
 /* ---- plan --------------------------------------------------------------- */
 
+/* A contact joins a run when it links consecutive chain grains that move
+ * alike: along one axis in the axial model (the linearised overlap is
+ * z0 + q[i] - q[j]), in the plane in the planar model. */
 static int qualifies_for_run(const grn_sim *s, size_t c)
 {
     size_t i = s->ci[c], j = s->cj[c];
+    if (s->model == GRN_MODEL_PLANAR)
+        return s->ndof[i] == 2 && s->ndof[j] == 2 && s->dof0[j] == s->dof0[i] + 2;
     return s->ndof[i] == 1 && s->ndof[j] == 1 && s->dof0[j] == s->dof0[i] + 1 &&
            s->gcoef[4 * c] == 1.0 && s->gcoef[4 * c + 1] == -1.0;
 }
 
 static int extends_run(const grn_sim *s, const grn__run *r, size_t c)
 {
-    return c == r->c0 + r->count && s->dof0[s->ci[c]] == r->d0 + r->count &&
+    return c == r->c0 + r->count && s->dof0[s->ci[c]] == r->d0 + r->stride * r->count &&
            s->claw[c] == r->law;
+}
+
+static int same_rest_separation(const grn_sim *s, size_t a, size_t b)
+{
+    return s->rest_len[a] == s->rest_len[b] && s->normal[2 * a] == s->normal[2 * b] &&
+           s->normal[2 * a + 1] == s->normal[2 * b + 1];
 }
 
 static void finish_run(const grn_sim *s, grn__run *r)
@@ -35,9 +47,15 @@ static void finish_run(const grn_sim *s, grn__run *r)
     r->im = s->im[r->d0];
     r->uniform = 1;
     for (size_t k = 0; k < r->count && r->uniform; k++)
-        r->uniform = s->z0[r->c0 + k] == r->z0;
-    for (size_t k = 0; k <= r->count && r->uniform; k++)
-        r->uniform = s->im[r->d0 + k] == r->im;
+        r->uniform = s->z0[r->c0 + k] == r->z0 &&
+                     (r->stride == 1 || same_rest_separation(s, r->c0, r->c0 + k));
+    for (size_t d = r->d0; d < r->d0 + r->stride * (r->count + 1) && r->uniform; d++)
+        r->uniform = s->im[d] == r->im;
+    if (r->stride == 2) {
+        r->L = s->rest_len[r->c0];
+        r->sx = r->L * s->normal[2 * r->c0];
+        r->sy = r->L * s->normal[2 * r->c0 + 1];
+    }
 }
 
 /* Stable counting sort of the general list by law index. */
@@ -62,8 +80,9 @@ static int sort_general_by_law(grn_sim *s)
     return GRN_OK;
 }
 
-static void plan_axial(grn_sim *s, unsigned char *written)
+static void plan_runs(grn_sim *s, unsigned char *written)
 {
+    const size_t stride = s->model == GRN_MODEL_PLANAR ? 2 : 1;
     grn__run *cur = NULL;
     for (size_t c = 0; c < s->n_contacts; c++) {
         if (!qualifies_for_run(s, c)) {
@@ -78,6 +97,7 @@ static void plan_axial(grn_sim *s, unsigned char *written)
         cur = &s->runs[s->n_runs++];
         memset(cur, 0, sizeof *cur);
         cur->d0 = s->dof0[s->ci[c]];
+        cur->stride = stride;
         cur->c0 = c;
         cur->count = 1;
         cur->law = s->claw[c];
@@ -86,14 +106,15 @@ static void plan_axial(grn_sim *s, unsigned char *written)
     }
     for (size_t r = 0; r < s->n_runs; r++) {
         grn__run *run = &s->runs[r];
+        const size_t last = run->d0 + stride * run->count;
         finish_run(s, run);
         run->lo = 0;
         run->hi = run->count;
-        /* an end dof already written by an earlier run is added to, not set */
+        /* an end grain already written by an earlier run is added to, not set */
         run->shares_first = written[run->d0];
-        run->shares_last = written[run->d0 + run->count];
-        for (size_t k = 0; k <= run->count; k++)
-            written[run->d0 + k] = 1;
+        run->shares_last = written[last];
+        for (size_t d = run->d0; d < last + stride; d++)
+            written[d] = 1;
     }
 }
 
@@ -109,12 +130,7 @@ int grn__kernel_plan(grn_sim *s)
         return GRN_ENOMEM;
     }
     s->n_runs = s->n_general = s->n_zero_dofs = 0;
-    if (s->model == GRN_MODEL_AXIAL) {
-        plan_axial(s, written);
-    } else {
-        for (size_t c = 0; c < s->n_contacts; c++)
-            s->general[s->n_general++] = c;
-    }
+    plan_runs(s, written);
     int rc = sort_general_by_law(s);
     for (size_t d = 0; d < s->n_dof; d++)
         if (!written[d])
@@ -235,12 +251,141 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
         a[first] += first_before;
 }
 
+/* ---- planar runs ---------------------------------------------------------- */
+
+/* Rest separation of contact k of a planar run. */
+static void planar_rest(const grn_sim *s, const grn__run *r, size_t k, double *sx, double *sy,
+                        double *L)
+{
+    if (r->uniform) {
+        *sx = r->sx, *sy = r->sy, *L = r->L;
+        return;
+    }
+    const size_t c = r->c0 + k;
+    *L = s->rest_len[c];
+    *sx = *L * s->normal[2 * c];
+    *sy = *L * s->normal[2 * c + 1];
+}
+
+/*
+ * Force vector (fx, fy) on the second grain of a planar contact with rest
+ * separation (sx, sy), |s| = L, relative displacement (ux, uy) and rest
+ * overlap z0, for a Hertz law of constant k. As planar_block(): the overlap
+ * z0 - (2 s.u + u.u) / (|s + u| + L) has no round-off at rest, and a contact
+ * touching at rest is open exactly when 2 s.u + u.u >= 0 (no square root).
+ */
+static void planar_hertz_force(double k, double z0, double sx, double sy, double L, double ux,
+                               double uy, double f[2])
+{
+    const double num = 2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy;
+    f[0] = f[1] = 0.0;
+    if (z0 == 0.0 && num >= 0.0)
+        return;
+    const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
+    const double z = z0 - num / (D + L);
+    if (!(z > 0.0))
+        return;
+    const double F = k * z * sqrt(z);
+    f[0] = F * (dx / D);
+    f[1] = F * (dy / D);
+}
+
+/* The built-in Hertz law on a planar run, contacts lo .. hi-1 in one pass
+ * (grains lo .. hi-1 are written; f receives the force of contact hi-1).
+ * Each grain is pushed by the contact behind it and back by the one ahead. */
+static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size_t lo, size_t hi,
+                             const double *restrict q, double *restrict a, double f[2])
+{
+    const double *restrict qr = q + r->d0;
+    double *restrict ar = a + r->d0;
+    const double *restrict imr = s->im + r->d0;
+    double behind[2] = {0.0, 0.0};
+    for (size_t m = lo; m < hi; m++) {
+        double sx, sy, L;
+        planar_rest(s, r, m, &sx, &sy, &L);
+        const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
+        planar_hertz_force(k, r->uniform ? r->z0 : s->z0[r->c0 + m], sx, sy, L, ux, uy, f);
+        ar[2 * m] = (behind[0] - f[0]) * imr[2 * m];
+        ar[2 * m + 1] = (behind[1] - f[1]) * imr[2 * m + 1];
+        behind[0] = f[0];
+        behind[1] = f[1];
+    }
+}
+
+/* Any law on a planar run: blocks of overlaps and normals -> one law call ->
+ * accelerations, for contacts lo .. hi-1 (as planar_run_hertz()). */
+static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
+                               const double *q, double *a, double f[2])
+{
+    const grn_force_law *law = &s->laws[r->law];
+    const double *qr = q + r->d0;
+    double *ar = a + r->d0;
+    const double *imr = s->im + r->d0;
+    double behind[2] = {0.0, 0.0};
+    f[0] = f[1] = 0.0;
+    for (size_t b = lo; b < hi; b += GRN_BLOCK) {
+        size_t nb = min_size(GRN_BLOCK, hi - b);
+        for (size_t k = 0; k < nb; k++) {
+            const size_t m = b + k;
+            double sx, sy, L;
+            planar_rest(s, r, m, &sx, &sy, &L);
+            const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
+            const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
+            s->nbuf[2 * k] = dx / D;
+            s->nbuf[2 * k + 1] = dy / D;
+            s->zbuf[k] = s->z0[r->c0 + m] - (2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy) / (D + L);
+        }
+        law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
+        for (size_t k = 0; k < nb; k++) {
+            const size_t m = b + k;
+            f[0] = s->fbuf[k] * s->nbuf[2 * k];
+            f[1] = s->fbuf[k] * s->nbuf[2 * k + 1];
+            ar[2 * m] = (behind[0] - f[0]) * imr[2 * m];
+            ar[2 * m + 1] = (behind[1] - f[1]) * imr[2 * m + 1];
+            behind[0] = f[0];
+            behind[1] = f[1];
+        }
+    }
+}
+
+/* Accelerations of the awake grains lo .. hi of a planar run (as
+ * interval_forces()). */
+static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
+                                   const double *q, double *a)
+{
+    const size_t first = r->d0 + 2 * lo, last = r->d0 + 2 * hi;
+    const int add_first = r->shares_first && lo == 0;
+    const int add_last = r->shares_last && hi == r->count;
+    const double first_before[2] = {a[first], a[first + 1]};
+    if (first == last) {
+        for (int c = 0; c < 2; c++)
+            a[first + c] = add_first || add_last ? first_before[c] : 0.0;
+        return;
+    }
+    const grn_force_law *law = &s->laws[r->law];
+    double f[2] = {0.0, 0.0};
+    if (law->type == grn_force_hertz)
+        planar_run_hertz(s, r, law->params[0], lo, hi, q, a, f);
+    else
+        planar_run_batched(s, r, lo, hi, q, a, f);
+    for (int c = 0; c < 2; c++) {
+        const double a_last = f[c] * s->im[last + c];
+        a[last + c] = add_last ? a[last + c] + a_last : a_last;
+        if (add_first)
+            a[first + c] += first_before[c];
+    }
+}
+
 static void run_forces(grn_sim *s, const grn__run *r, const double *q, double *a)
 {
     size_t iv[4];
     size_t n = grn__run_intervals(r, iv);
-    for (size_t k = 0; k < n; k++)
-        interval_forces(s, r, iv[2 * k], iv[2 * k + 1], q, a);
+    for (size_t k = 0; k < n; k++) {
+        if (r->stride == 2)
+            planar_interval_forces(s, r, iv[2 * k], iv[2 * k + 1], q, a);
+        else
+            interval_forces(s, r, iv[2 * k], iv[2 * k + 1], q, a);
+    }
 }
 
 /* ---- general contacts ----------------------------------------------------- */

@@ -9,16 +9,22 @@
  * in a small buffer in cache and each block costs one law call. */
 #define GRN_BLOCK 256
 
-/* A run: contacts c0..c0+count-1 joining consecutive degrees of freedom
- * d0..d0+count along one axis with overlap z0 + q[k] - q[k+1] (axial model,
- * straight chains). Evaluated by a dedicated loop. */
+/* A run: contacts c0..c0+count-1 joining consecutive grains 0..count of a
+ * chain, whose dofs are d0 + stride k (+1 in the plane). Axial model
+ * (stride 1): the grains move along one axis and contact k has overlap
+ * z0 + q[k] - q[k+1]. Planar model (stride 2): contact k has rest
+ * separation s = L (nx, ny) (rest_len, normal) and the overlap of
+ * planar_overlap() in kernel.c. Evaluated by dedicated loops; the "grains"
+ * of a run are what its awake window counts. */
 typedef struct grn__run {
     size_t d0, count, c0;
+    size_t stride;    /* dofs per grain: 1 (axial) or 2 (planar) */
     size_t law;
     int shares_first; /* d0 is also written by an earlier run: add to it */
     int shares_last;  /* d0+count likewise */
-    int uniform;      /* all z0 equal and all inverse masses equal */
+    int uniform;      /* all z0, inverse masses (and planar rest separations) equal */
     double z0, im;    /* the uniform values */
+    double sx, sy, L; /* planar, uniform: the rest separation and its length */
     /* awake dofs (offsets from d0): the window lo .. hi, which grows and
      * shrinks with the motion (sleep.c), and the pinned dofs pin_lo ..
      * pin_hi, which touch contacts outside the run and never sleep. Either
