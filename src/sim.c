@@ -346,7 +346,7 @@ int grn_sim_create(grn_sim **out, const grn_network *net, const grn_sim_options 
         s->check_interval = o.check_interval;
         s->itype = o.integrator;
         s->reach = grn__integrator_reach(o.integrator);
-        s->sleeping = o.sleep && s->reach > 0 && o.model == GRN_MODEL_AXIAL;
+        s->sleeping = o.sleep && s->reach > 0;
         s->n_grains = net->n_grains;
         s->n_contacts = net->n_contacts;
         rc = build(s, net, &o);

@@ -1,13 +1,17 @@
 /*
  * Sleeping grains (see sleep.h).
  *
- * A dof of a run may sleep when it sits at an edge of its run's awake window,
- * its contact into the window is open by more than twice the distance the two
+ * A grain of a run (its one dof in the axial model, its two in the planar
+ * one) may sleep when it sits at an edge of its run's awake window, its
+ * contact into the window is open by more than twice the distance the two
  * grains can close in one step, and it does not approach its sleeping
  * neighbour on the other side. Its acceleration is then exactly zero, so
  * dense stepping would only move it along a straight line: asleep, it keeps
  * its velocity and its position is brought up to date when needed
- * (q + v (t - t_sleep)). Before every step, a sleeping neighbour of the window
+ * (q + v (t - t_sleep)). In the plane, "does not approach" means the
+ * distance of the two centres does not shrink now; two points in free
+ * flight whose distance does not shrink never come closer (its square is a
+ * convex quadratic in time), so that contact stays open. Before every step, a sleeping neighbour of the window
  * is woken if the contact could close within the step; the margin is three
  * times the distance the pair's speeds and the edge's acceleration can close
  * in a step; a contact found already closed with a sleeping grain is counted
@@ -26,6 +30,7 @@
  * the per-step drifts.
  */
 #include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -39,6 +44,9 @@
 
 /* ---- set-up --------------------------------------------------------------- */
 
+/* First dof of grain k of run r. */
+static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * k; }
+
 static void pin(grn__run *r, size_t k)
 {
     if (r->pin_lo > r->pin_hi) {
@@ -49,9 +57,10 @@ static void pin(grn__run *r, size_t k)
     r->pin_hi = k > r->pin_hi ? k : r->pin_hi;
 }
 
-/* Dofs that other contacts act on (general contacts, another run) must stay
- * awake, and so must their neighbours in the run, so that every window edge
- * feels only the contacts of its run. */
+/* Grains that other contacts act on (general contacts, another run) must
+ * stay awake, and so must their neighbours in the run, so that every window
+ * edge feels only the contacts of its run. A grain is marked by its first
+ * dof. */
 static int setup_pins(grn_sim *s)
 {
     unsigned char *cover = calloc(s->n_dof, 1), *touched = calloc(s->n_dof, 1);
@@ -61,20 +70,20 @@ static int setup_pins(grn_sim *s)
         return GRN_ENOMEM;
     }
     for (size_t r = 0; r < s->n_runs; r++)
-        for (size_t k = 0; k <= s->runs[r].count; k++)
-            cover[s->runs[r].d0 + k] += cover[s->runs[r].d0 + k] < 2;
+        for (size_t k = 0; k <= s->runs[r].count; k++) {
+            size_t d = run_dof(&s->runs[r], k);
+            cover[d] += cover[d] < 2;
+        }
     for (size_t d = 0; d < s->n_dof; d++)
         touched[d] = cover[d] > 1;
     for (size_t g = 0; g < s->n_general; g++) {
         size_t c = s->general[g];
-        for (int m = 0; m < 4; m++)
-            if (s->gcoef[4 * c + m] != 0.0)
-                touched[s->gdof[4 * c + m]] = 1;
+        touched[s->dof0[s->ci[c]]] = touched[s->dof0[s->cj[c]]] = 1;
     }
     for (size_t r = 0; r < s->n_runs; r++) {
         grn__run *run = &s->runs[r];
         for (size_t k = 0; k <= run->count; k++)
-            if (touched[run->d0 + k])
+            if (touched[run_dof(run, k)])
                 pin(run, k);
         if (run->pin_lo <= run->pin_hi) {
             run->pin_lo -= run->pin_lo > 0;
@@ -122,28 +131,79 @@ static double position_now(const grn_sim *s, size_t d)
     return s->asleep[d] ? s->q[d] + s->v[d] * (s->t - s->t_sleep[d]) : s->q[d];
 }
 
-/* Overlap of contact k of run r (between its dofs k and k+1) now. */
+/* Rest separation (sx, sy), length L, of contact k of a planar run. */
+static void planar_rest(const grn_sim *s, const grn__run *r, size_t k, double *sx, double *sy,
+                        double *L)
+{
+    const size_t c = r->c0 + k;
+    *L = s->rest_len[c];
+    *sx = *L * s->normal[2 * c];
+    *sy = *L * s->normal[2 * c + 1];
+}
+
+/* Relative displacement u_{k+1} - u_k of the grains of contact k now. */
+static void relative_now(const grn_sim *s, const grn__run *r, size_t k, double u[2])
+{
+    const size_t d = run_dof(r, k), e = run_dof(r, k + 1);
+    u[0] = position_now(s, e) - position_now(s, d);
+    u[1] = r->stride == 2 ? position_now(s, e + 1) - position_now(s, d + 1) : 0.0;
+}
+
+/* Overlap of contact k of run r (between its grains k and k+1) now: the
+ * run's linear overlap in the axial model, the exact one (kernel.c) in the
+ * plane. */
 static double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
 {
-    return run_z0(s, r, k) + position_now(s, r->d0 + k) - position_now(s, r->d0 + k + 1);
+    double u[2];
+    relative_now(s, r, k, u);
+    if (r->stride == 1)
+        return run_z0(s, r, k) - u[0];
+    double sx, sy, L;
+    planar_rest(s, r, k, &sx, &sy, &L);
+    const double dx = sx + u[0], dy = sy + u[1];
+    return run_z0(s, r, k) -
+           (2.0 * (sx * u[0] + sy * u[1]) + u[0] * u[0] + u[1] * u[1]) /
+               (sqrt(dx * dx + dy * dy) + L);
 }
 
-/* Acceleration magnitude of dof k of run r: from the last force evaluation
- * for an awake dof (at the current state for velocity Verlet, at the last
+/* Magnitude of the vector x[d .. d+stride-1]. */
+static double grain_norm(const grn__run *r, const double *x, size_t d)
+{
+    return r->stride == 1 ? fabs(x[d]) : hypot(x[d], x[d + 1]);
+}
+
+/* Acceleration magnitude of grain k of run r: from the last force evaluation
+ * for an awake grain (at the current state for velocity Verlet, at the last
  * stage for other methods: the safety factors cover the difference), zero
  * for a sleeping one. */
-static double dof_accel(const grn_sim *s, const grn__run *r, size_t k)
+static double grain_accel(const grn_sim *s, const grn__run *r, size_t k)
 {
-    size_t d = r->d0 + k;
-    return s->asleep[d] || !s->last_a ? 0.0 : fabs(s->last_a[d]);
+    size_t d = run_dof(r, k);
+    return s->asleep[d] || !s->last_a ? 0.0 : grain_norm(r, s->last_a, d);
 }
 
-/* How far the overlap of contact k (dofs k, k+1) can grow in a step of h. */
+/* How far the overlap of contact k (grains k, k+1) can grow in a step of h:
+ * at most by what the two speeds and accelerations move the centres. */
 static double wake_margin(const grn_sim *s, const grn__run *r, size_t k, double h)
 {
-    size_t d = r->d0 + k;
-    return WAKE_SPEED_FACTOR * h * (fabs(s->v[d]) + fabs(s->v[d + 1])) +
-           WAKE_ACCEL_FACTOR * h * h * (dof_accel(s, r, k) + dof_accel(s, r, k + 1));
+    const size_t d = run_dof(r, k), e = run_dof(r, k + 1);
+    return WAKE_SPEED_FACTOR * h * (grain_norm(r, s->v, d) + grain_norm(r, s->v, e)) +
+           WAKE_ACCEL_FACTOR * h * h * (grain_accel(s, r, k) + grain_accel(s, r, k + 1));
+}
+
+/* Whether grains k and k+1 of run r draw closer now: the overlap's rate,
+ * (v_k - v_{k+1}) along the axis, -(s + u).(v_{k+1} - v_k) / |s + u| in the
+ * plane, is positive. */
+static int approaching(const grn_sim *s, const grn__run *r, size_t k)
+{
+    const size_t d = run_dof(r, k), e = run_dof(r, k + 1);
+    if (r->stride == 1)
+        return !(s->v[d] - s->v[e] <= 0.0);
+    double u[2], sx, sy, L;
+    relative_now(s, r, k, u);
+    planar_rest(s, r, k, &sx, &sy, &L);
+    const double rate = (sx + u[0]) * (s->v[e] - s->v[d]) + (sy + u[1]) * (s->v[e + 1] - s->v[d + 1]);
+    return !(rate >= 0.0);
 }
 
 /* Whether contact k may close within a step of h, with `factor` times the
@@ -182,6 +242,13 @@ static void wake(grn_sim *s, size_t d)
     s->ranges_dirty = 1;
 }
 
+static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
+{
+    for (size_t c = 0; c < r->stride; c++)
+        if (s->asleep[run_dof(r, k) + c])
+            wake(s, run_dof(r, k) + c);
+}
+
 static int put_to_sleep(grn_sim *s, size_t d)
 {
     if (s->v[d] != 0.0) {
@@ -194,6 +261,14 @@ static int put_to_sleep(grn_sim *s, size_t d)
     s->t_sleep[d] = s->t;
     s->sleep_ke += dof_kinetic(s, d);
     s->ranges_dirty = 1;
+    return GRN_OK;
+}
+
+static int put_grain_to_sleep(grn_sim *s, const grn__run *r, size_t k)
+{
+    for (size_t c = 0; c < r->stride; c++)
+        if (put_to_sleep(s, run_dof(r, k) + c) != GRN_OK)
+            return GRN_ENOMEM;
     return GRN_OK;
 }
 
@@ -224,7 +299,7 @@ static int awake(const grn__run *r, size_t k)
     return (k >= r->lo && k <= r->hi) || pinned(r, k);
 }
 
-/* Wake dof k of run r and let the window cover it: the window becomes the
+/* Wake grain k of run r and let the window cover it: the window becomes the
  * hull of itself and k, and the grains in between (asleep, at rest or in
  * free flight) wake too. */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
@@ -235,19 +310,18 @@ static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
         hi = r->hi > k ? r->hi : k;
     }
     for (size_t j = lo; j <= hi; j++)
-        if (s->asleep[r->d0 + j])
-            wake(s, r->d0 + j);
+        wake_grain(s, r, j);
     r->lo = lo;
     r->hi = hi;
 }
 
 /* Wake the sleeping neighbour behind contact k of run r; a contact already
  * closed means the previous step missed it: counted as a late wake. */
-static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t dof)
+static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
 {
     if (run_overlap(s, r, k) > r->z_rest)
         s->late_wakes++;
-    wake_into_window(s, r, dof);
+    wake_into_window(s, r, grain);
 }
 
 /* Wake one sleeping neighbour of an awake interval that a step of h may
@@ -278,19 +352,18 @@ void grn__sleep_wake_before_step(grn_sim *s, double h)
 
 /* ---- falling asleep ------------------------------------------------------------ */
 
-/* May dof k, an edge of the window, sleep now? Then the wake rule must not
+/* May grain k, an edge of the window, sleep now? Then the wake rule must not
  * want it back: toward an awake neighbour the contacts within reach stay
  * open by twice the margin, and it does not approach a sleeping neighbour. */
 static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
 {
-    size_t d = r->d0 + k;
     if (pinned(r, k))
         return 0;
     if (k > 0) {
         if (awake(r, k - 1)) {
             if (reach_may_close(s, r, k - 1, -1, s->dt, SLEEP_HYSTERESIS))
                 return 0;
-        } else if (!(s->v[d - 1] - s->v[d] <= 0.0)) {
+        } else if (approaching(s, r, k - 1)) {
             return 0;
         }
     }
@@ -298,7 +371,7 @@ static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
         if (awake(r, k + 1)) {
             if (reach_may_close(s, r, k, +1, s->dt, SLEEP_HYSTERESIS))
                 return 0;
-        } else if (!(s->v[d] - s->v[d + 1] <= 0.0)) {
+        } else if (approaching(s, r, k)) {
             return 0;
         }
     }
@@ -325,12 +398,12 @@ static int settle_run(grn_sim *s, grn__run *r)
 {
     window_off_pins(r);
     while (r->lo <= r->hi && may_sleep(s, r, r->lo)) {
-        if (put_to_sleep(s, r->d0 + r->lo) != GRN_OK)
+        if (put_grain_to_sleep(s, r, r->lo) != GRN_OK)
             return GRN_ENOMEM;
         r->lo++;
     }
     while (r->lo <= r->hi && may_sleep(s, r, r->hi)) {
-        if (put_to_sleep(s, r->d0 + r->hi) != GRN_OK)
+        if (put_grain_to_sleep(s, r, r->hi) != GRN_OK)
             return GRN_ENOMEM;
         if (r->hi == r->lo) {
             r->lo = r->hi + 1;
@@ -395,7 +468,8 @@ static int build_ranges(grn_sim *s)
         const grn__run *run = &s->runs[r];
         size_t iv[4], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
-            if (push_range(s, &n, run->d0 + iv[2 * k], run->d0 + iv[2 * k + 1] + 1) != GRN_OK)
+            if (push_range(s, &n, run_dof(run, iv[2 * k]), run_dof(run, iv[2 * k + 1] + 1)) !=
+                GRN_OK)
                 return GRN_ENOMEM;
     }
     for (size_t k = 0; k < s->n_zero_dofs; k++)
@@ -434,7 +508,8 @@ size_t grn__sleep_awake_count(const grn_sim *s)
         const grn__run *run = &s->runs[r];
         size_t iv[4], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
-            n += iv[2 * k + 1] - iv[2 * k] + 1 - (run->shares_first && iv[2 * k] == 0);
+            n += run->stride *
+                 (iv[2 * k + 1] - iv[2 * k] + 1 - (run->shares_first && iv[2 * k] == 0));
     }
     return n;
 }

@@ -1,8 +1,9 @@
 /*
- * Sleeping grains: in the axial model a chain grain whose contacts are open
- * and stay open (at rest, or in free flight away from its neighbours) is not
- * stepped; it wakes before a neighbour can touch it. Each run of chain
- * contacts keeps one awake window of consecutive dofs. Internal module.
+ * Sleeping grains: a chain grain whose contacts are open and stay open (at
+ * rest, or in free flight away from its neighbours) is not stepped; it wakes
+ * before a neighbour can touch it. Each run of chain contacts (axial or
+ * planar, sim_internal.h) keeps one awake window of consecutive grains.
+ * Internal module.
  */
 #ifndef GRN_SLEEP_H
 #define GRN_SLEEP_H

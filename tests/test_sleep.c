@@ -21,16 +21,23 @@
 
 #define VIMP 1.0
 
-static grn_sim *make_sim(const grn_network *net, const grn_integrator_type *type, double dt,
-                         int sleep)
+static grn_sim *make_model_sim(const grn_network *net, grn_model model,
+                               const grn_integrator_type *type, double dt, int sleep)
 {
     grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+    o.model = model;
     o.integrator = type;
     o.dt = dt;
     o.sleep = sleep;
     grn_sim *sim = NULL;
     assert_int_equal(grn_sim_create(&sim, net, &o), GRN_OK);
     return sim;
+}
+
+static grn_sim *make_sim(const grn_network *net, const grn_integrator_type *type, double dt,
+                         int sleep)
+{
+    return make_model_sim(net, GRN_MODEL_AXIAL, type, dt, sleep);
 }
 
 /* Largest velocity and displacement differences between two runs. */
@@ -151,10 +158,10 @@ static void test_a_method_without_ranges_steps_every_grain(void **state)
 /* A dense run whose striker starts displaced by the round-off of the
  * coordinates (eps times the Y's extent, ~0.25 m): how much a rounding of
  * the positions changes the result once gaps open and close at the junction. */
-static grn_sim *perturbed_dense(const grn_network *net, const grn_yjunction_layout *layout,
-                                grn_yjunction_scene scene)
+static grn_sim *perturbed_dense(const grn_network *net, grn_model model,
+                                const grn_yjunction_layout *layout, grn_yjunction_scene scene)
 {
-    grn_sim *sim = make_sim(net, grn_integrator_verlet, 1e-9, 0);
+    grn_sim *sim = make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0);
     assert_int_equal(grn_yjunction_strike(sim, layout, scene, VIMP), GRN_OK);
     grn_yjunction_chain struck = scene == GRN_YJUNCTION_MINUS ? GRN_YJUNCTION_MC : GRN_YJUNCTION_TBC;
     size_t g;
@@ -166,17 +173,16 @@ static grn_sim *perturbed_dense(const grn_network *net, const grn_yjunction_layo
     return sim;
 }
 
-/* The Y at 60 degrees in the axial model, each scene run to 150 us (through
- * the junction and well into the output chains), dense against sleeping.
- * Near the junction gaps open and close, and a collision amplifies the
- * rounding of a position (sleeping grains are placed by q + v t, dense ones
- * by a sum of drifts); sleeping must differ from dense by no more than a
- * dense run whose striker starts one coordinate rounding away. */
-static void test_y_scenes_sleeping_match_dense(void **state)
+/* The Y, each scene run to 150 us (through the junction and well into the
+ * output chains), dense against sleeping. Near the junction gaps open and
+ * close, and a collision amplifies the rounding of a position (sleeping
+ * grains are placed by q + v t, dense ones by a sum of drifts); sleeping
+ * must differ from dense by no more than a dense run whose striker starts
+ * one coordinate rounding away. */
+static void check_y_scenes(grn_model model, double alpha)
 {
-    (void)state;
     grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
-    yo.alpha_deg = 60.0;
+    yo.alpha_deg = alpha;
     grn_yjunction_layout layout = GRN_YJUNCTION_LAYOUT_INIT;
     grn_network *net = NULL;
     assert_int_equal(grn_yjunction_build(&net, &yo, &layout), GRN_OK);
@@ -184,9 +190,9 @@ static void test_y_scenes_sleeping_match_dense(void **state)
     const grn_yjunction_scene scenes[] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS,
                                           GRN_YJUNCTION_SINGLE};
     for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
-        grn_sim *dense = make_sim(net, grn_integrator_verlet, dt, 0);
-        grn_sim *sleepy = make_sim(net, grn_integrator_verlet, dt, 1);
-        grn_sim *nudged = perturbed_dense(net, &layout, scenes[k]);
+        grn_sim *dense = make_model_sim(net, model, grn_integrator_verlet, dt, 0);
+        grn_sim *sleepy = make_model_sim(net, model, grn_integrator_verlet, dt, 1);
+        grn_sim *nudged = perturbed_dense(net, model, &layout, scenes[k]);
         assert_int_equal(grn_yjunction_strike(dense, &layout, scenes[k], VIMP), GRN_OK);
         assert_int_equal(grn_yjunction_strike(sleepy, &layout, scenes[k], VIMP), GRN_OK);
         assert_int_equal(grn_sim_advance_to(dense, 40e-6), GRN_OK);
@@ -214,33 +220,67 @@ static void test_y_scenes_sleeping_match_dense(void **state)
     grn_network_destroy(net);
 }
 
+static void test_y_scenes_sleeping_match_dense(void **state)
+{
+    (void)state;
+    check_y_scenes(GRN_MODEL_AXIAL, 60.0);
+}
+
+/* The planar model at 60 degrees and at 85 degrees, where in "-" the
+ * junction grain is driven into the branches' wedge and the branch grains
+ * move across their axes (sleeping in the plane uses the exact overlaps and
+ * the rate of the centres' distance). */
+static void test_planar_y_scenes_sleeping_match_dense(void **state)
+{
+    (void)state;
+    check_y_scenes(GRN_MODEL_PLANAR, 60.0);
+    check_y_scenes(GRN_MODEL_PLANAR, 85.0);
+}
+
 /* A sleeping grain in free flight is advanced exactly: a lone two-grain
  * chain whose grains fly apart sleeps at once, and after a long time each
  * position is q0 + v t to the rounding of that product. */
-static void test_free_flight_is_exact(void **state)
+static void check_free_flight(grn_model model, const double v0[2], const double v1[2])
 {
-    (void)state;
     grn_network *net = NULL;
     grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
     spec.n = 2;
     assert_int_equal(grn_network_create(&net), GRN_OK);
     assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
-    grn_sim *sim = make_sim(net, grn_integrator_verlet, 1e-9, 1);
-    const double v0[2] = {-0.25, 0.0}, v1[2] = {0.5, 0.0};
+    grn_sim *sim = make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1);
     assert_int_equal(grn_sim_set_velocity(sim, 0, v0), GRN_OK);
     assert_int_equal(grn_sim_set_velocity(sim, 1, v1), GRN_OK);
     assert_int_equal(grn_sim_step(sim, 1000), GRN_OK);
     size_t awake;
     assert_int_equal(grn_sim_awake_count(sim, &awake), GRN_OK);
     assert_int_equal(awake, 0);
-    assert_int_equal(grn_sim_advance_to(sim, 1e-3), GRN_OK);
-    double u[2];
-    assert_int_equal(grn_sim_displacement(sim, 1, u), GRN_OK);
-    assert_true(fabs(u[0] - 0.5 * 1e-3) <= 4.0 * DBL_EPSILON * 0.5e-3);
-    assert_int_equal(grn_sim_displacement(sim, 0, u), GRN_OK);
-    assert_true(fabs(u[0] + 0.25 * 1e-3) <= 4.0 * DBL_EPSILON * 0.25e-3);
+    const double t = 1e-3;
+    assert_int_equal(grn_sim_advance_to(sim, t), GRN_OK);
+    const double *v[2] = {v0, v1};
+    for (size_t g = 0; g < 2; g++) {
+        double u[2];
+        assert_int_equal(grn_sim_displacement(sim, g, u), GRN_OK);
+        for (int c = 0; c < (model == GRN_MODEL_PLANAR ? 2 : 1); c++)
+            assert_true(fabs(u[c] - v[g][c] * t) <= 4.0 * DBL_EPSILON * fabs(v[g][c]) * t);
+    }
     grn_sim_destroy(sim);
     grn_network_destroy(net);
+}
+
+static void test_free_flight_is_exact(void **state)
+{
+    (void)state;
+    const double v0[2] = {-0.25, 0.0}, v1[2] = {0.5, 0.0};
+    check_free_flight(GRN_MODEL_AXIAL, v0, v1);
+}
+
+/* In the plane the two grains also drift across the chain's axis; their
+ * distance grows from the start, so both sleep and fly on exactly. */
+static void test_planar_free_flight_is_exact(void **state)
+{
+    (void)state;
+    const double v0[2] = {-0.25, 0.125}, v1[2] = {0.5, -0.375};
+    check_free_flight(GRN_MODEL_PLANAR, v0, v1);
 }
 
 int main(void)
@@ -250,7 +290,9 @@ int main(void)
         cmocka_unit_test(test_chain_sleeping_steps_only_the_wave),
         cmocka_unit_test(test_a_method_without_ranges_steps_every_grain),
         cmocka_unit_test(test_y_scenes_sleeping_match_dense),
+        cmocka_unit_test(test_planar_y_scenes_sleeping_match_dense),
         cmocka_unit_test(test_free_flight_is_exact),
+        cmocka_unit_test(test_planar_free_flight_is_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

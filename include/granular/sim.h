@@ -56,11 +56,11 @@ typedef struct grn_sim_options {
     /** Steps between full-state checks, >= 1; default 64. */
     unsigned check_interval;
     /**
-     * 1 (default): in the axial model, chain grains at rest or in free flight
-     * whose contacts are open cost nothing per step and wake before a
-     * neighbour touches them; results agree with dense stepping to
-     * round-off. Needs an integrator with GRN_INTEGRATOR_SPARSE (all but
-     * gear5); otherwise, and in the planar model, every grain is stepped.
+     * 1 (default): chain grains at rest or in free flight whose contacts are
+     * open cost nothing per step and wake before a neighbour touches them,
+     * in either model; results agree with dense stepping to round-off.
+     * Needs an integrator with GRN_INTEGRATOR_SPARSE (all but gear5);
+     * otherwise every grain is stepped.
      * 0: every grain is stepped.
      */
     int sleep;
