@@ -2,7 +2,8 @@
 # ABI check of the shared library against the baseline kept in the
 # repository (abi/granular.abi, written by abidw from a build with debug
 # information). Added functions are compatible; any other change (a removed
-# function, a changed signature, a public struct or enum that changed) fails
+# function, a changed signature, a struct or enum of include/granular that
+# changed; the opaque objects' internals are not ABI) fails
 # unless the SONAME major was bumped. After an intended change (or a bump),
 # rewrite the baseline with --update and commit it.
 #
@@ -39,8 +40,11 @@ fi
 current_soname=$(soname_of "$lib")
 baseline_soname=$(sed -n "s/.*<abi-corpus [^>]*soname='\([^']*\)'.*/\1/p" "$baseline" | head -n 1)
 report="$build/abidiff.txt"
+# Only types defined in the public headers are ABI: the opaque objects'
+# internals (struct grn_sim and the like) may change freely.
+public=(--headers-dir1 "$src/include/granular" --headers-dir2 "$src/include/granular")
 set +e
-abidiff --no-added-syms "$baseline" "$lib" >"$report" 2>&1
+abidiff --no-added-syms "${public[@]}" "$baseline" "$lib" >"$report" 2>&1
 status=$?
 set -e
 if [ $((status & 3)) -ne 0 ]; then
@@ -56,5 +60,5 @@ if [ "$status" -ne 0 ]; then
     fi
     die "incompatible ABI change with the SONAME still $current_soname: bump GRN_ABI_VERSION in include/granular/version.h, or undo the change"
 fi
-added=$(abidiff "$baseline" "$lib" | sed -n 's/.*Removed, [0-9]* Changed, \([0-9]*\) Added function.*/\1/p' | head -n 1)
+added=$(abidiff "${public[@]}" "$baseline" "$lib" | sed -n 's/.*Removed, [0-9]* Changed, \([0-9]*\) Added function.*/\1/p' | head -n 1)
 echo "check_abi.sh: ABI of $current_soname compatible with the baseline (${added:-0} functions added)"
