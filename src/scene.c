@@ -139,9 +139,15 @@ typedef struct run {
     double *e; /* per-grain energies of the last snapshot */
     cross_contact cross[GRN_YJUNCTION_CHAINS + 1];
     size_t n_cross;
+    double z_wave;
     double lin_max;
+    /* auto's axial pass: stop once lin_max exceeds stop_above z_wave (0: never) */
+    double stop_above;
     int adaptive;
 } run;
+
+/* Returned (never to callers) when auto's axial pass stops early. */
+#define AXIAL_REJECTED 1
 
 /* |s + du| - |s|, free of cancellation for small du. */
 static double stretch(const double s[2], const double du[2])
@@ -197,6 +203,13 @@ static void sample_linearisation(run *x)
         if (fabs(dz) > x->lin_max)
             x->lin_max = fabs(dz);
     }
+}
+
+/* Whether auto's axial pass has seen enough: its linearisation error
+ * already exceeds the threshold, so auto will take the planar model. */
+static int axial_rejected(const run *x)
+{
+    return x->stop_above > 0.0 && x->lin_max > x->stop_above * x->z_wave;
 }
 
 /* Largest overlap between consecutive grains 1..lead of the incident chains. */
@@ -284,6 +297,8 @@ static int advance_sampled(run *x, double t_target)
             if (rc != GRN_OK)
                 return rc;
             sample_linearisation(x);
+            if (axial_rejected(x))
+                return AXIAL_REJECTED;
             t = next;
         }
         return GRN_OK;
@@ -298,6 +313,8 @@ static int advance_sampled(run *x, double t_target)
         if (rc != GRN_OK)
             return rc;
         sample_linearisation(x);
+        if (axial_rejected(x))
+            return AXIAL_REJECTED;
         n -= k;
     }
     int rc = grn_sim_advance_to(x->sim, t_target);
@@ -316,6 +333,18 @@ static int find_t0(run *x, double *t0)
     size_t n = x->y->n[x->roles.incident[0]];
     double limit = PEAK_TAU_PER_GRAIN * (double)(n + 1) * x->tau;
     return grn_sim_advance_to_peak(x->sim, g, limit, t0, NULL);
+}
+
+/* Auto's axial pass stopped early: only its error and cost are kept. */
+static int axial_pass_stopped(const run *x, const grn_integrator_stats *before, double c_start,
+                              grn_scene_result *r)
+{
+    grn_integrator_stats after;
+    grn_sim_stats(x->sim, &after);
+    r->linearisation_error = x->lin_max / x->z_wave;
+    r->steps = after.steps - before->steps;
+    r->cpu_s = grn__cpu_seconds() - c_start;
+    return AXIAL_REJECTED;
 }
 
 static int run_protocol(run *x, grn_scene_result *r)
@@ -340,18 +369,22 @@ static int run_protocol(run *x, grn_scene_result *r)
     const double e_rest = total_energy(x) - e_inc;
     if (!(e_inc > 0.0))
         return grn__fail(x->sim->err, GRN_EUNSTABLE, "no incident energy at t0");
-    r->z_wave = wave_overlap(x);
+    r->z_wave = x->z_wave = wave_overlap(x);
     x->lin_max = 0.0;
     sample_linearisation(x);
 
     const double t_end = t0 + o->settle_tau * x->tau, t_drift = t_end - o->drift_tau * x->tau;
     rc = advance_sampled(x, t_drift);
+    if (rc == AXIAL_REJECTED)
+        return axial_pass_stopped(x, &before, c_start, r);
     if (rc == GRN_OK)
         rc = snapshot(x);
     if (rc != GRN_OK)
         return rc;
     const double e_out_drift = roles_energy(x, ro->output, ro->n_output, 1, 0);
     rc = advance_sampled(x, t_end);
+    if (rc == AXIAL_REJECTED)
+        return axial_pass_stopped(x, &before, c_start, r);
     if (rc == GRN_OK)
         rc = snapshot(x);
     if (rc == GRN_OK)
@@ -402,11 +435,12 @@ static int run_protocol(run *x, grn_scene_result *r)
 /* Check the simulation against the layout and run the protocol; messages go
  * to the simulation's last error. */
 static int measure_on(grn_sim *sim, const grn_yjunction_layout *y, const grn_scene_options *o,
-                      grn_scene_result *r)
+                      double stop_above, grn_scene_result *r)
 {
     run x;
     memset(&x, 0, sizeof x);
     x.sim = sim;
+    x.stop_above = stop_above;
     x.y = y;
     x.o = o;
     grn_yjunction_scene_roles(o->scene, &x.roles);
@@ -429,7 +463,7 @@ static int measure_on(grn_sim *sim, const grn_yjunction_layout *y, const grn_sce
     grn_scene_result res = *r;
     rc = run_protocol(&x, &res);
     free(x.e);
-    if (rc == GRN_OK)
+    if (rc == GRN_OK || rc == AXIAL_REJECTED)
         *r = res;
     return rc;
 }
@@ -452,13 +486,14 @@ int grn_scene_measure_sim(grn_sim *sim, const grn_yjunction_layout *y,
         (opts->model == GRN_SCENE_MODEL_PLANAR && model != GRN_MODEL_PLANAR))
         return grn__fail(sim->err, GRN_EINVAL, "options ask for the %s model, the simulation runs "
                                                "the other one", grn_scene_model_name(opts->model));
-    return measure_on(sim, y, opts, out);
+    return measure_on(sim, y, opts, 0.0, out);
 }
 
-/* One run in a fresh simulation of the given model. */
+/* One run in a fresh simulation of the given model; with stop_above > 0 it
+ * may end early with AXIAL_REJECTED (measure_on()). */
 static int measure_model(const grn_network *net, const grn_yjunction_layout *y,
-                         const grn_scene_options *o, grn_model model, grn_scene_result *r,
-                         char *err)
+                         const grn_scene_options *o, grn_model model, double stop_above,
+                         grn_scene_result *r, char *err)
 {
     grn_sim_options so = GRN_SIM_OPTIONS_INIT;
     so.model = model;
@@ -470,8 +505,8 @@ static int measure_model(const grn_network *net, const grn_yjunction_layout *y,
     if (rc != GRN_OK)
         return grn__fail(err, rc, "creating the %s simulation failed (%s)",
                          model == GRN_MODEL_AXIAL ? "axial" : "planar", grn_strerror(rc));
-    rc = measure_on(sim, y, o, r);
-    if (rc != GRN_OK)
+    rc = measure_on(sim, y, o, stop_above, r);
+    if (rc != GRN_OK && rc != AXIAL_REJECTED)
         grn__fail(err, rc, "%s", grn_sim_last_error(sim));
     grn_sim_destroy(sim);
     return rc;
@@ -483,18 +518,18 @@ static int measure_auto(const grn_network *net, const grn_yjunction_layout *y,
     if (o->model != GRN_SCENE_MODEL_AUTO)
         return measure_model(net, y, o,
                              o->model == GRN_SCENE_MODEL_AXIAL ? GRN_MODEL_AXIAL : GRN_MODEL_PLANAR,
-                             out, err);
+                             0.0, out, err);
     grn_scene_result axial = *out;
-    int rc = measure_model(net, y, o, GRN_MODEL_AXIAL, &axial, err);
-    if (rc != GRN_OK)
+    int rc = measure_model(net, y, o, GRN_MODEL_AXIAL, o->auto_threshold, &axial, err);
+    if (rc != GRN_OK && rc != AXIAL_REJECTED)
         return rc;
     axial.auto_axial_error = axial.linearisation_error;
-    if (axial.linearisation_error <= o->auto_threshold) {
+    if (rc == GRN_OK) {
         *out = axial;
         return GRN_OK;
     }
     grn_scene_result planar = *out;
-    rc = measure_model(net, y, o, GRN_MODEL_PLANAR, &planar, err);
+    rc = measure_model(net, y, o, GRN_MODEL_PLANAR, 0.0, &planar, err);
     if (rc != GRN_OK)
         return rc;
     planar.auto_axial_error = axial.linearisation_error;

@@ -295,8 +295,9 @@ static void test_single_conserves_momentum_and_energy(void **state)
 /*
  * Auto keeps the axial model where its linearisation error is small ("+"
  * at 30 degrees) and moves to the planar one where it is not ("-" at 85
- * degrees, where the junction grain drifts into the branches), and then
- * matches the planar model's numbers exactly. The documented rule says the
+ * degrees, where the junction grain drifts into the branches: its axial
+ * pass stops as soon as the error passes the threshold), and then matches
+ * the planar model's numbers exactly. The documented rule says the
  * axial gamma_T lies within the linearisation error of the planar one.
  */
 static void test_auto_model(void **state)
@@ -313,10 +314,11 @@ static void test_auto_model(void **state)
     grn_scene_result pl = measure(85.0, GRN_YJUNCTION_MINUS, GRN_SCENE_MODEL_PLANAR, 1e-9);
     assert_int_equal(sw.model, GRN_MODEL_PLANAR);
     assert_int_equal(sw.runs, 2);
-    assert_true(sw.auto_axial_error == ax.linearisation_error);
+    /* the axial pass stopped once its error passed the threshold */
     assert_true(sw.auto_axial_error > GRN_SCENE_AUTO_THRESHOLD);
+    assert_true(sw.auto_axial_error <= ax.linearisation_error);
     assert_true(sw.gamma_t == pl.gamma_t && sw.gamma_r == pl.gamma_r);
-    assert_int_equal(sw.steps, ax.steps + pl.steps);
+    assert_true(sw.steps > pl.steps && sw.steps < ax.steps + pl.steps);
     assert_near(ax.gamma_t, pl.gamma_t, ax.linearisation_error);
     assert_true(fabs(ax.gamma_t - pl.gamma_t) > 1e-3); /* the models do part ways here */
 

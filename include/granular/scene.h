@@ -33,7 +33,8 @@
  *
  * Model: axial, planar, or auto (the default). Auto runs the axial model
  * and keeps it when its linearisation error stays below auto_threshold;
- * otherwise it runs the planar model and reports that (docs/yjunction.md
+ * otherwise (the axial run stops as soon as its error passes the
+ * threshold) it runs the planar model and reports that (docs/yjunction.md
  * for the rule and the evidence). The linearisation error is the largest,
  * over the run and over the contacts between grains that move along
  * different axes, of the overlap the axial model gets wrong,
@@ -146,7 +147,11 @@ typedef struct grn_scene_result {
     double cpu_s;                /**< processor time of the measuring thread, all runs */
     /** Runs made: 1, or 2 when auto ran the axial model and then the planar one. */
     unsigned runs;
-    /** Auto only: the axial run's linearisation error that decided (else 0). */
+    /**
+     * Auto only: the axial run's linearisation error that decided (else 0).
+     * The axial run stops once its error passes auto_threshold, so for a
+     * planar result this is the error at that moment, not over the run.
+     */
     double auto_axial_error;
     /**
      * Kinetic energy, over E^I, of the chain grains next to the junction
