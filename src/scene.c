@@ -149,10 +149,12 @@ typedef struct run {
 /* Returned (never to callers) when auto's axial pass stops early. */
 #define AXIAL_REJECTED 1
 
-/* |s + du| - |s|, free of cancellation for small du. */
+/* |s + du| - |s|, free of cancellation for small du. The lengths are far
+ * from overflow (grain sizes), so plain square roots do (no hypot). */
 static double stretch(const double s[2], const double du[2])
 {
-    double L = hypot(s[0], s[1]), D = hypot(s[0] + du[0], s[1] + du[1]);
+    const double dx = s[0] + du[0], dy = s[1] + du[1];
+    const double L = sqrt(s[0] * s[0] + s[1] * s[1]), D = sqrt(dx * dx + dy * dy);
     return (2.0 * (s[0] * du[0] + s[1] * du[1]) + du[0] * du[0] + du[1] * du[1]) / (D + L);
 }
 
@@ -160,9 +162,11 @@ static double stretch(const double s[2], const double du[2])
  * its linear part n.du; about |du_perp|^2 / (2 |s|). */
 static double linearisation_defect(const double s[2], const double du[2])
 {
-    double L = hypot(s[0], s[1]), D = hypot(s[0] + du[0], s[1] + du[1]);
-    double a = (s[0] * du[0] + s[1] * du[1]) / L, b2 = du[0] * du[0] + du[1] * du[1];
-    return (b2 - a * stretch(s, du)) / (D + L);
+    const double dx = s[0] + du[0], dy = s[1] + du[1];
+    const double L = sqrt(s[0] * s[0] + s[1] * s[1]), D = sqrt(dx * dx + dy * dy);
+    const double a = (s[0] * du[0] + s[1] * du[1]) / L, b2 = du[0] * du[0] + du[1] * du[1];
+    const double st = (2.0 * L * a + b2) / (D + L);
+    return (b2 - a * st) / (D + L);
 }
 
 static void relative_displacement(const grn_sim *sim, size_t i, size_t j, double du[2])
@@ -279,6 +283,31 @@ static double total_energy(const run *x)
     return sum;
 }
 
+/* Observer of a fixed-step segment: sample the linearisation error; stop
+ * the stepping once auto's axial pass is rejected. */
+static int observe_linearisation(void *ctx, const grn_sim *sim)
+{
+    (void)sim;
+    run *x = ctx;
+    sample_linearisation(x);
+    return axial_rejected(x) ? AXIAL_REJECTED : GRN_OK;
+}
+
+/* Whole steps of dt toward t_target in one stepping call, sampling the
+ * linearisation error every `stride` steps from inside it (an observer, so
+ * that the call's end-of-call checks run once, not once per sample). */
+static int step_sampled(run *x, unsigned long long n, unsigned long long stride)
+{
+    if (n == 0)
+        return GRN_OK;
+    int rc = grn__sim_add_observer(x->sim, observe_linearisation, NULL, x, stride);
+    if (rc != GRN_OK)
+        return grn__fail(x->sim->err, rc, "out of memory for the linearisation sampler");
+    rc = grn_sim_step(x->sim, n);
+    grn__sim_remove_observer(x->sim, x);
+    return rc;
+}
+
 /* Step to time t_target, sampling the linearisation error about
  * SAMPLES_PER_TAU times per tau, and land on t_target exactly: fixed-step
  * methods take whole steps of dt and a last shorter one (grn_sim_advance_to).
@@ -306,20 +335,14 @@ static int advance_sampled(run *x, double t_target)
     double left = (t_target - t) / dt;
     unsigned long long n = left > 0.0 ? (unsigned long long)floor(left) : 0;
     unsigned long long stride = (unsigned long long)llround(chunk / dt);
-    stride = stride ? stride : 1;
-    while (n > 0) {
-        unsigned long long k = n < stride ? n : stride;
-        int rc = grn_sim_step(x->sim, k);
-        if (rc != GRN_OK)
-            return rc;
+    int rc = step_sampled(x, n, stride ? stride : 1);
+    if (rc == GRN_OK)
+        rc = grn_sim_advance_to(x->sim, t_target);
+    if (rc == GRN_OK) {
         sample_linearisation(x);
         if (axial_rejected(x))
             return AXIAL_REJECTED;
-        n -= k;
     }
-    int rc = grn_sim_advance_to(x->sim, t_target);
-    if (rc == GRN_OK)
-        sample_linearisation(x);
     return rc;
 }
 
