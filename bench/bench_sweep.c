@@ -7,6 +7,8 @@
  *   - sleeping grains, dt = 1e-9 s (the reference itself)
  *   - sleeping grains, dt = 1e-9 s, two threads
  *   - sleeping grains, dt = 1e-8 s (coarse step)
+ *   - sleeping grains, coarse steps of higher-order methods: Forest-Ruth at
+ *     6e-8 s and Yoshida 6 at 1.5e-7 s (about tau / 11)
  *   - the axial model alone: sleeping and dense at 1e-9 s, sleeping at 1e-8 s
  *
  * For each: processor seconds summed over the runs, wall seconds, and the
@@ -29,6 +31,7 @@
 
 typedef struct variant {
     const char *name;
+    const char *integrator; /* NULL: velocity Verlet */
     double dt;
     int sleep;
     unsigned threads;
@@ -53,6 +56,10 @@ static void sweep(const variant *v, grn_scene_result *r, double *wall_s)
     grn_scene_options so = GRN_SCENE_OPTIONS_INIT;
     so.dt = v->dt;
     so.sleep = v->sleep;
+    if (v->integrator && grn_integrator_find(v->integrator, &so.integrator) != GRN_OK) {
+        fprintf(stderr, "bench_sweep: no integrator %s\n", v->integrator);
+        exit(1);
+    }
     so.model = v->model;
     grn_sweep_options wo = GRN_SWEEP_OPTIONS_INIT;
     wo.threads = v->threads;
@@ -89,13 +96,15 @@ int main(int argc, char **argv)
         return 2;
     }
     const variant variants[] = {
-        {"dense", 1e-9, 0, 1, GRN_SCENE_MODEL_AUTO},
-        {"sleeping", 1e-9, 1, 1, GRN_SCENE_MODEL_AUTO},
-        {"sleeping_2_threads", 1e-9, 1, 2, GRN_SCENE_MODEL_AUTO},
-        {"sleeping_dt_1e-8", 1e-8, 1, 1, GRN_SCENE_MODEL_AUTO},
-        {"axial_reference", 1e-9, 1, 1, GRN_SCENE_MODEL_AXIAL},
-        {"axial_dense", 1e-9, 0, 1, GRN_SCENE_MODEL_AXIAL},
-        {"axial_dt_1e-8", 1e-8, 1, 1, GRN_SCENE_MODEL_AXIAL},
+        {"dense", NULL, 1e-9, 0, 1, GRN_SCENE_MODEL_AUTO},
+        {"sleeping", NULL, 1e-9, 1, 1, GRN_SCENE_MODEL_AUTO},
+        {"sleeping_2_threads", NULL, 1e-9, 1, 2, GRN_SCENE_MODEL_AUTO},
+        {"sleeping_dt_1e-8", NULL, 1e-8, 1, 1, GRN_SCENE_MODEL_AUTO},
+        {"forest_ruth_dt_6e-8", "forest_ruth", 6e-8, 1, 1, GRN_SCENE_MODEL_AUTO},
+        {"yoshida6_dt_1.5e-7", "yoshida6", 1.5e-7, 1, 1, GRN_SCENE_MODEL_AUTO},
+        {"axial_reference", NULL, 1e-9, 1, 1, GRN_SCENE_MODEL_AXIAL},
+        {"axial_dense", NULL, 1e-9, 0, 1, GRN_SCENE_MODEL_AXIAL},
+        {"axial_dt_1e-8", NULL, 1e-8, 1, 1, GRN_SCENE_MODEL_AXIAL},
     };
     const size_t nv = sizeof variants / sizeof variants[0];
     static grn_scene_result res[sizeof variants / sizeof variants[0]][N_RUNS];
@@ -108,7 +117,7 @@ int main(int argc, char **argv)
         printf("%-20s %8s %7s %8s %8s %13s %13s\n", "variant", "dt (s)", "threads", "CPU (s)",
                "wall (s)", "max|dgamma_T|", "max|dgamma_R|");
     for (size_t v = 0; v < nv; v++) {
-        const grn_scene_result *ref = variants[v].model == GRN_SCENE_MODEL_AXIAL ? res[4] : res[1];
+        const grn_scene_result *ref = variants[v].model == GRN_SCENE_MODEL_AXIAL ? res[6] : res[1];
         double dt_ = max_diff(res[v], ref, 0), dr = max_diff(res[v], ref, 1);
         if (csv)
             printf("%s,%g,%u,%.4f,%.4f,%.3e,%.3e\n", variants[v].name, variants[v].dt,
