@@ -429,10 +429,20 @@ static void planar_scatter(grn_sim *s, size_t c, double F, const double n[2], do
     a[dj + 1] += fy * s->im[dj + 1];
 }
 
-/* Axial model: one block of general contacts, all of one law. */
+/* Axial model: one block of general contacts, all of one law; the built-in
+ * Hertz law inline (the few junction contacts of a Y do not pay a call). */
 static void axial_block(grn_sim *s, const size_t *list, size_t nb, const grn_force_law *law,
                         const double *q, double *a)
 {
+    if (law->type == grn_force_hertz) {
+        const double k = law->params[0];
+        for (size_t m = 0; m < nb; m++) {
+            const double z = axial_overlap(s, list[m], q);
+            if (z > 0.0)
+                axial_scatter(s, list[m], k * z * sqrt(z), a);
+        }
+        return;
+    }
     for (size_t k = 0; k < nb; k++)
         s->zbuf[k] = axial_overlap(s, list[k], q);
     law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
@@ -468,6 +478,15 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
     }
     if (m == 0)
         return;
+    if (law->type == grn_force_hertz) {
+        const double k = law->params[0];
+        for (size_t c = 0; c < m; c++) {
+            const double z = s->zbuf[c];
+            if (z > 0.0)
+                planar_scatter(s, closed[c], k * z * sqrt(z), s->nbuf + 2 * c, a);
+        }
+        return;
+    }
     law->type->eval(law->params, m, s->zbuf, s->fbuf, NULL, NULL);
     for (size_t k = 0; k < m; k++)
         planar_scatter(s, closed[k], s->fbuf[k], s->nbuf + 2 * k, a);

@@ -777,7 +777,7 @@ static void track_junctions(grn_sim *s)
         size_t g = s->junctions[k];
         double u[2];
         grn__sim_grain_displacement(s, g, u);
-        double r = hypot(u[0], u[1]) / (2.0 * s->radius[g]);
+        double r = sqrt(u[0] * u[0] + u[1] * u[1]) / (2.0 * s->radius[g]);
         if (r > s->junction_max || !isfinite(r))
             s->junction_max = r;
     }
