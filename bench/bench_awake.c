@@ -1,0 +1,192 @@
+/*
+ * bench_awake: how much of the paper's Y sleeping grains can leave out, and
+ * how much they do. For each run of the 24-run sweep (alpha = 30..85 step 5,
+ * "+" and "-", axial model, velocity Verlet, dt = 1e-9 s, the protocol's
+ * t_end) it reports, as means over the run (sampled every SAMPLE_EVERY
+ * steps):
+ *
+ *   awake   degrees of freedom stepped with sleeping grains
+ *   closed  degrees of freedom of grains with at least one closed contact:
+ *           overlap above eps^2 (r_i + r_j), the threshold of sleeping grains
+ *           (src/sleep.c: a force below eps^3 of any wave's); they feel a
+ *           force, so any scheme that agrees with dense stepping to
+ *           round-off must step them
+ *
+ * and the processor time of the measurement (grn_scene_measure) dense and
+ * with sleeping grains. The bound on the speed-up of any such scheme, at the
+ * dense cost per stepped dof, is dofs / closed; the measured speed-up is
+ * dense / sleeping. A benchmark, not a test.
+ *
+ *   bench_awake [--csv]
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <granular/granular.h>
+
+#define N_ANGLES 12
+#define DT 1e-9
+#define SAMPLE_EVERY 8ull
+#define REST_OVERLAP_ULPS 64.0
+
+typedef struct counts {
+    double awake, closed; /* means over the samples */
+    size_t dofs;
+} counts;
+
+static void die(const char *what, int rc)
+{
+    fprintf(stderr, "bench_awake: %s: %s\n", what, grn_strerror(rc));
+    exit(1);
+}
+
+/* Exact overlap of contact c from the displacements, z0 - (|s + du| - |s|)
+ * (s the rest separation, in the form without cancellation at small du),
+ * minus the overlap that counts as open. */
+static double overlap_beyond_rest(const grn_network *net, const grn_sim *sim, size_t c)
+{
+    size_t i, j;
+    double ri, rj, xi[2], xj[2], ui[2], uj[2];
+    grn_network_contact(net, c, &i, &j, NULL);
+    grn_network_grain(net, i, NULL, &ri, xi, NULL);
+    grn_network_grain(net, j, NULL, &rj, xj, NULL);
+    grn_sim_displacement(sim, i, ui);
+    grn_sim_displacement(sim, j, uj);
+    const double s[2] = {xj[0] - xi[0], xj[1] - xi[1]}, du[2] = {uj[0] - ui[0], uj[1] - ui[1]};
+    const double L = sqrt(s[0] * s[0] + s[1] * s[1]);
+    const double D = sqrt((s[0] + du[0]) * (s[0] + du[0]) + (s[1] + du[1]) * (s[1] + du[1]));
+    /* the rest overlap snapped to 0 within the rounding of the coordinates,
+     * as the library does (src/sim.c) */
+    const double scale = ri + rj + fabs(xi[0]) + fabs(xi[1]) + fabs(xj[0]) + fabs(xj[1]);
+    const double z0 = fabs(ri + rj - L) <= REST_OVERLAP_ULPS * DBL_EPSILON * scale ? 0.0 : ri + rj - L;
+    return z0 -
+           (2.0 * (s[0] * du[0] + s[1] * du[1]) + du[0] * du[0] + du[1] * du[1]) / (D + L) -
+           DBL_EPSILON * DBL_EPSILON * (ri + rj);
+}
+
+/* Dofs of the grains with a closed contact now. */
+static size_t closed_dofs(const grn_network *net, const grn_sim *sim, unsigned char *mark)
+{
+    size_t nc, ng;
+    grn_network_contact_count(net, &nc);
+    grn_network_grain_count(net, &ng);
+    memset(mark, 0, ng);
+    for (size_t c = 0; c < nc; c++)
+        if (overlap_beyond_rest(net, sim, c) > 0.0) {
+            size_t i, j;
+            grn_network_contact(net, c, &i, &j, NULL);
+            mark[i] = mark[j] = 1;
+        }
+    size_t n = 0;
+    for (size_t g = 0; g < ng; g++) {
+        double axis[2];
+        grn_network_grain(net, g, NULL, NULL, NULL, axis);
+        n += mark[g] ? (axis[0] == 0.0 && axis[1] == 0.0 ? 2 : 1) : 0;
+    }
+    return n;
+}
+
+/* Step the scene with sleeping grains to t_end, sampling both counts. */
+static counts count_run(const grn_network *net, const grn_yjunction_layout *y,
+                        grn_yjunction_scene scene, double t_end)
+{
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.dt = DT;
+    grn_sim *sim = NULL;
+    int rc = grn_sim_create(&sim, net, &so);
+    if (rc == GRN_OK)
+        rc = grn_yjunction_strike(sim, y, scene, 1.0);
+    if (rc != GRN_OK)
+        die("setting up the run", rc);
+    size_t ng;
+    grn_network_grain_count(net, &ng);
+    unsigned char *mark = malloc(ng);
+    if (!mark)
+        die("counting", GRN_ENOMEM);
+    counts c = {0.0, 0.0, 0};
+    grn_sim_dof_count(sim, &c.dofs);
+    const unsigned long long samples = (unsigned long long)(t_end / DT) / SAMPLE_EVERY;
+    for (unsigned long long k = 0; k < samples; k++) {
+        if ((rc = grn_sim_step(sim, SAMPLE_EVERY)) != GRN_OK)
+            die("stepping", rc);
+        size_t awake;
+        grn_sim_awake_count(sim, &awake);
+        c.awake += (double)awake;
+        c.closed += (double)closed_dofs(net, sim, mark);
+    }
+    c.awake /= (double)samples;
+    c.closed /= (double)samples;
+    free(mark);
+    grn_sim_destroy(sim);
+    return c;
+}
+
+static grn_scene_result measure(const grn_network *net, const grn_yjunction_layout *y,
+                                grn_yjunction_scene scene, int sleep)
+{
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    o.scene = scene;
+    o.model = GRN_SCENE_MODEL_AXIAL;
+    o.sleep = sleep;
+    grn_scene_result r = GRN_SCENE_RESULT_INIT;
+    int rc = grn_scene_measure(net, y, &o, &r, NULL, 0);
+    if (rc != GRN_OK)
+        die("measuring", rc);
+    return r;
+}
+
+int main(int argc, char **argv)
+{
+    int csv = argc > 1 && strcmp(argv[1], "--csv") == 0;
+    if (argc > 1 && !csv) {
+        fprintf(stderr, "usage: bench_awake [--csv]\n");
+        return 2;
+    }
+    if (csv)
+        printf("alpha_deg,direction,dofs,awake,closed,bound,cpu_dense_s,cpu_sleeping_s,speedup\n");
+    else
+        printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
+               "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
+    double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
+    for (int a = 0; a < N_ANGLES; a++) {
+        grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+        yo.alpha_deg = 30.0 + 5.0 * a;
+        grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+        grn_network *net = NULL;
+        int rc = grn_yjunction_build(&net, &yo, &y);
+        if (rc != GRN_OK)
+            die("building the Y", rc);
+        const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
+        for (int k = 0; k < 2; k++) {
+            grn_scene_result dense = measure(net, &y, scenes[k], 0);
+            grn_scene_result sleepy = measure(net, &y, scenes[k], 1);
+            counts c = count_run(net, &y, scenes[k], sleepy.t_end);
+            const char *dir = grn_yjunction_scene_name(scenes[k]);
+            const double bound = (double)c.dofs / c.closed, up = dense.cpu_s / sleepy.cpu_s;
+            if (csv)
+                printf("%g,%s,%zu,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", yo.alpha_deg, dir, c.dofs,
+                       c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
+            else
+                printf("%5g %9s %5zu %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", yo.alpha_deg, dir,
+                       c.dofs, c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
+            sum_dofs += (double)c.dofs;
+            sum_closed += c.closed;
+            sum_awake += c.awake;
+            cpu_dense += dense.cpu_s;
+            cpu_sleep += sleepy.cpu_s;
+        }
+        grn_network_destroy(net);
+    }
+    const double n = 2.0 * N_ANGLES;
+    if (csv)
+        printf("all,both,%.0f,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", sum_dofs / n, sum_awake / n,
+               sum_closed / n, sum_dofs / sum_closed, cpu_dense, cpu_sleep, cpu_dense / cpu_sleep);
+    else
+        printf("%5s %9s %5.0f %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", "all", "both",
+               sum_dofs / n, sum_awake / n, sum_closed / n, sum_dofs / sum_closed, cpu_dense,
+               cpu_sleep, cpu_dense / cpu_sleep);
+    return 0;
+}
