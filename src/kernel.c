@@ -225,6 +225,36 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
     return f_behind;
 }
 
+/* The built-in Hertz law on a uniform run whose contacts are mostly closed
+ * (the awake window of a run with sleeping grains): the same arithmetic as
+ * run_forces_hertz(), in two passes per block, forces then accelerations,
+ * which the compiler vectorises (a vector square root beats a branch that
+ * is seldom taken). */
+static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, size_t lo,
+                                      size_t hi, const double *restrict q, double *restrict a)
+{
+    const double *restrict qr = q + r->d0;
+    double *restrict ar = a + r->d0;
+    double *restrict f = s->fbuf;
+    const double z0 = r->z0, im = r->im;
+    double carry = 0.0;
+    for (size_t b = lo; b < hi; b += GRN_BLOCK) {
+        const size_t nb = min_size(GRN_BLOCK, hi - b);
+        const double *restrict qb = qr + b;
+        for (size_t m = 0; m < nb; m++) {
+            const double z = z0 + qb[m] - qb[m + 1];
+            const double zp = z > 0.0 ? z : 0.0;
+            f[m + 1] = k * zp * sqrt(zp);
+        }
+        f[0] = carry;
+        double *restrict ab = ar + b;
+        for (size_t m = 0; m < nb; m++)
+            ab[m] = (f[m] - f[m + 1]) * im;
+        carry = f[nb];
+    }
+    return carry;
+}
+
 /* Accelerations of the run's awake dofs lo .. hi (an interval of
  * grn__run_intervals()) from the contacts between them; the contacts to
  * sleeping neighbours are open (sleep.c). An end dof shared with another
@@ -242,9 +272,12 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
         return;
     }
     const grn_force_law *law = &s->laws[r->law];
-    double carry = law->type == grn_force_hertz && r->uniform
-                       ? run_forces_hertz(r, law->params[0], lo, hi, q, a)
-                       : run_forces_batched(s, r, lo, hi, q, a);
+    double carry;
+    if (law->type == grn_force_hertz && r->uniform)
+        carry = s->sleeping ? run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a)
+                            : run_forces_hertz(r, law->params[0], lo, hi, q, a);
+    else
+        carry = run_forces_batched(s, r, lo, hi, q, a);
     double a_last = carry * s->im[last];
     a[last] = add_last ? a[last] + a_last : a_last;
     if (add_first)

@@ -482,7 +482,7 @@ int grn_sim_reset(grn_sim *s)
     s->t = s->t_base = 0.0;
     s->k_since_base = s->steps = 0;
     s->failed = 0;
-    s->junction_max = 0.0;
+    s->junction_max2 = 0.0;
     state_changed(s);
     grn__clear_error(s->err);
     return GRN_OK;
@@ -610,9 +610,9 @@ int grn_sim_junction_displacement(const grn_sim *s, double *max_over_d)
 {
     if (!s || !max_over_d)
         return GRN_EINVAL;
-    if (!isfinite(s->junction_max))
+    if (!isfinite(s->junction_max2))
         return GRN_EUNSTABLE;
-    *max_over_d = s->junction_max;
+    *max_over_d = sqrt(s->junction_max2);
     return GRN_OK;
 }
 
@@ -777,9 +777,11 @@ static void track_junctions(grn_sim *s)
         size_t g = s->junctions[k];
         double u[2];
         grn__sim_grain_displacement(s, g, u);
-        double r = sqrt(u[0] * u[0] + u[1] * u[1]) / (2.0 * s->radius[g]);
-        if (r > s->junction_max || !isfinite(r))
-            s->junction_max = r;
+        /* squared, over d^2: no square root or division per step */
+        const double d = 2.0 * s->radius[g];
+        const double r2 = u[0] * u[0] + u[1] * u[1], bound = s->junction_max2 * d * d;
+        if (r2 > bound || !isfinite(r2))
+            s->junction_max2 = r2 / (d * d);
     }
 }
 
@@ -805,7 +807,7 @@ static int ensure_ready(grn_sim *s)
         return out_of_memory(s, "putting grains to sleep");
     if (grn__sim_total_energy(s, &s->e_ref) != GRN_OK)
         return out_of_memory(s, "for the energy reference");
-    s->junction_max = 0.0;
+    s->junction_max2 = 0.0;
     track_junctions(s);
     s->t_base = s->t;
     s->k_since_base = 0;

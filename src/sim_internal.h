@@ -117,7 +117,7 @@ struct grn_sim {
     /* junction grains (contacts not collinear) */
     size_t n_junctions;
     size_t *junctions;
-    double junction_max;
+    double junction_max2; /* largest (junction displacement / d)^2 so far */
 
     /* integrator */
     const grn_integrator_type *itype;
