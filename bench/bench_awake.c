@@ -15,15 +15,26 @@
  * and the processor time of the measurement (grn_scene_measure) dense and
  * with sleeping grains. The bound on the speed-up of any such scheme, at the
  * dense cost per stepped dof, is dofs / closed; the measured speed-up is
- * dense / sleeping. A benchmark, not a test.
+ * dense / sleeping.
+ *
+ * A dof that must be stepped is not an average dof: its contacts are
+ * closed, and a closed contact costs a square root where an open one costs
+ * a compare. The last lines measure that on a dense 152-grain chain (the
+ * Y's size) with every contact open (at rest) and every contact closed
+ * (compressed by 1e-4 d per contact, over 1000 steps, in which the release
+ * from the free ends travels about 0.1 d), as ns per dof-step, dense and
+ * with sleeping grains (all awake: the cost of a dof in an awake window).
+ * A benchmark, not a test.
  *
  *   bench_awake [--csv]
  */
+#define _POSIX_C_SOURCE 199309L
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <granular/granular.h>
 
@@ -138,6 +149,56 @@ static grn_scene_result measure(const grn_network *net, const grn_yjunction_layo
     return r;
 }
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+#define COST_GRAINS 152
+#define COST_STEPS 1000ull
+#define COST_REPEATS 20
+
+/* ns per dof-step of a chain of COST_GRAINS grains at rest, with each
+ * contact open (squeeze 0) or closed by squeeze * d, dense or with sleeping
+ * grains (which, every contact closed, all stay awake). Best of the repeats. */
+static double chain_cost(double squeeze, int sleep)
+{
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = COST_GRAINS;
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.dt = DT;
+    so.sleep = sleep;
+    int rc = grn_network_create(&net);
+    if (rc == GRN_OK)
+        rc = grn_chain_add(net, &spec, NULL);
+    if (rc == GRN_OK)
+        rc = grn_sim_create(&sim, net, &so);
+    double best = INFINITY;
+    for (int r = 0; r < COST_REPEATS && rc == GRN_OK; r++) {
+        rc = grn_sim_reset(sim);
+        for (size_t g = 0; g < COST_GRAINS && rc == GRN_OK; g++) {
+            const double u[2] = {-squeeze * spec.diameter * (double)g, 0.0};
+            rc = grn_sim_set_displacement(sim, g, u);
+        }
+        if (rc == GRN_OK)
+            rc = grn_sim_step(sim, 1); /* set-up outside the timing */
+        const double t0 = now();
+        if (rc == GRN_OK)
+            rc = grn_sim_step(sim, COST_STEPS);
+        const double t = now() - t0;
+        best = t < best ? t : best;
+    }
+    if (rc != GRN_OK)
+        die("the cost chain", rc);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return 1e9 * best / ((double)COST_STEPS * COST_GRAINS);
+}
+
 int main(int argc, char **argv)
 {
     int csv = argc > 1 && strcmp(argv[1], "--csv") == 0;
@@ -151,6 +212,7 @@ int main(int argc, char **argv)
         printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
                "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
     double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
+    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0;
     for (int a = 0; a < N_ANGLES; a++) {
         grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
         yo.alpha_deg = 30.0 + 5.0 * a;
@@ -177,6 +239,9 @@ int main(int argc, char **argv)
             sum_awake += c.awake;
             cpu_dense += dense.cpu_s;
             cpu_sleep += sleepy.cpu_s;
+            dof_steps += (double)c.dofs * (double)dense.steps;
+            awake_steps += c.awake * (double)sleepy.steps;
+            closed_steps += c.closed * (double)sleepy.steps;
         }
         grn_network_destroy(net);
     }
@@ -188,5 +253,29 @@ int main(int argc, char **argv)
         printf("%5s %9s %5.0f %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", "all", "both",
                sum_dofs / n, sum_awake / n, sum_closed / n, sum_dofs / sum_closed, cpu_dense,
                cpu_sleep, cpu_dense / cpu_sleep);
+    const double open = chain_cost(0.0, 0), closed = chain_cost(1e-4, 0);
+    const double awake = chain_cost(1e-4, 1);
+    /* the sweep's cost per dof-step, dense and per awake dof with sleeping
+     * grains; and the time of a scheme that stepped only the closed-contact
+     * dofs, each at the cost of a dof in an awake window, with no overhead */
+    const double dense_ns = 1e9 * cpu_dense / dof_steps, sleep_ns = 1e9 * cpu_sleep / awake_steps;
+    const double ideal_s = 1e-9 * awake * closed_steps;
+    if (csv)
+        printf("# %d-grain chain, ns per dof-step: dense open %.3f, dense closed %.3f, "
+               "sleeping grains all awake and closed %.3f\n",
+               COST_GRAINS, open, closed, awake);
+    else
+        printf("%d-grain chain, ns per dof-step: dense, every contact open %.3f; dense, every "
+               "contact closed %.3f; sleeping grains, all awake, every contact closed %.3f\n",
+               COST_GRAINS, open, closed, awake);
+    if (csv)
+        printf("# sweep: dense %.3f ns per dof-step, sleeping %.3f ns per awake dof-step; "
+               "closed dofs alone at %.3f ns: %.4f s, bound %.2f\n",
+               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s);
+    else
+        printf("sweep: dense %.3f ns per dof-step, sleeping grains %.3f ns per awake dof-step; "
+               "the closed-contact dofs alone at %.3f ns each would take %.4f s: bound %.2f "
+               "on the speed-up\n",
+               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s);
     return 0;
 }
