@@ -13,6 +13,10 @@
 
 #include "kernel.h"
 
+/* Awake windows of at least this many contacts take the vectorised loop;
+ * shorter ones the scalar one (a vector loop's set-up outweighs its gain). */
+#define CLOSED_LOOP_MIN 8
+
 static size_t min_size(size_t a, size_t b) { return a < b ? a : b; }
 
 /* ---- plan --------------------------------------------------------------- */
@@ -274,8 +278,9 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
     const grn_force_law *law = &s->laws[r->law];
     double carry;
     if (law->type == grn_force_hertz && r->uniform)
-        carry = s->sleeping ? run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a)
-                            : run_forces_hertz(r, law->params[0], lo, hi, q, a);
+        carry = s->sleeping && hi - lo >= CLOSED_LOOP_MIN
+                    ? run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a)
+                    : run_forces_hertz(r, law->params[0], lo, hi, q, a);
     else
         carry = run_forces_batched(s, r, lo, hi, q, a);
     double a_last = carry * s->im[last];
