@@ -8,7 +8,7 @@
  *   bench_chain [--sizes N,N,...] [--work GRAIN_STEPS]
  *
  * Each size runs about GRAIN_STEPS grain-steps (default 3e7) per method;
- * library and floor alternate three times and the fastest of each is kept,
+ * library and floor alternate five times and the fastest of each is kept,
  * so both see the same machine load. A benchmark, not a test.
  */
 #define _POSIX_C_SOURCE 199309L
@@ -24,12 +24,14 @@
 #define GRAIN_M 0.517e-3
 #define DT 1e-9
 #define VIMP 1.0
-#define REPEATS 3
+#define REPEATS 5
 
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    /* processor time of this thread: time the machine gives to others
+     * (these machines are shared) does not count */
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
