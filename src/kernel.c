@@ -560,7 +560,8 @@ void grn__kernel_accel(grn_sim *s, const double *q, double *a)
         a[s->zero_dofs[k]] = 0.0;
     for (size_t r = 0; r < s->n_runs; r++)
         run_forces(s, &s->runs[r], q, a);
-    general_forces(s, q, a);
+    if (!s->hub_asleep) /* a sleeping hub's contacts are open (sleep.c) */
+        general_forces(s, q, a);
 }
 
 void grn__kernel_overlaps(const grn_sim *s, size_t c0, size_t n, double *z)

@@ -27,9 +27,11 @@ typedef struct grn__run {
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
     /* awake dofs (offsets from d0): the window lo .. hi, which grows and
      * shrinks with the motion (sleep.c), and the pinned dofs pin_lo ..
-     * pin_hi, which touch contacts outside the run and never sleep. Either
-     * is empty when its lo > hi. grn__run_intervals() merges them. */
+     * pin_hi, which touch contacts outside the run and sleep only with the
+     * hub (sleep.c). Either is empty when its lo > hi.
+     * grn__run_intervals() merges them. */
     size_t lo, hi, pin_lo, pin_hi;
+    size_t hub_pin_lo, hub_pin_hi; /* the pins, kept while the hub sleeps */
     double z_rest; /* overlaps up to this count as open for sleeping (sleep.c) */
 } grn__run;
 
@@ -142,6 +144,9 @@ struct grn_sim {
     size_t n_ranges, cap_ranges;
     int ranges_dirty;
     double sleep_ke;      /* kinetic energy of the sleeping dofs */
+    /* the hub: the dofs outside runs, the pinned grains and the general
+     * contacts between them, asleep together while at rest (sleep.c) */
+    int hub_asleep, hub_checked;
     const double *last_a; /* accelerations of the last force evaluation */
     unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
     unsigned settle_countdown;     /* steps to the next look for sleepers */

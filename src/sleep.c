@@ -25,6 +25,14 @@
  * overlap exceeds 1e-12 d, so ignoring it changes nothing at double
  * precision, and the precursor's tail sleeps.
  *
+ * The hub (the grains outside runs, such as a junction, the pinned grains
+ * next to them and the general contacts between them) sleeps as a whole:
+ * when stepping starts with every hub grain at rest and every hub contact
+ * open, the hub is asleep and costs nothing (no ranges, no general
+ * contacts); a window reaching a pinned grain wakes all of it, and it then
+ * stays awake. At rest with open contacts, dense stepping would leave the
+ * hub exactly where it is.
+ *
  * Sleeping and dense stepping agree to round-off: a woken grain differs from
  * its densely stepped twin only by the rounding of q + v t against the sum of
  * the per-step drifts.
@@ -34,6 +42,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "kernel.h"
 #include "sleep.h"
 
 #define WAKE_SPEED_FACTOR 4.0 /* safety on the distance the speeds close: the sub-steps
@@ -274,10 +283,122 @@ static int put_grain_to_sleep(grn_sim *s, const grn__run *r, size_t k)
 
 static int pinned(const grn__run *r, size_t k) { return k >= r->pin_lo && k <= r->pin_hi; }
 
+/* ---- the hub ------------------------------------------------------------------ */
+
+static void restore_pins(grn_sim *s)
+{
+    if (!s->hub_asleep)
+        return;
+    for (size_t r = 0; r < s->n_runs; r++) {
+        s->runs[r].pin_lo = s->runs[r].hub_pin_lo;
+        s->runs[r].pin_hi = s->runs[r].hub_pin_hi;
+    }
+    s->hub_asleep = 0;
+}
+
+/* Every dof of the hub: the dofs outside runs, then the pinned grains' dofs
+ * of each run (pins as kept while the hub sleeps); fn is called on each. */
+static int for_hub_dofs(grn_sim *s, int (*fn)(grn_sim *, size_t))
+{
+    for (size_t k = 0; k < s->n_zero_dofs; k++)
+        if (fn(s, s->zero_dofs[k]) != GRN_OK)
+            return GRN_ENOMEM;
+    for (size_t r = 0; r < s->n_runs; r++) {
+        const grn__run *run = &s->runs[r];
+        const size_t lo = s->hub_asleep ? run->hub_pin_lo : run->pin_lo;
+        const size_t hi = s->hub_asleep ? run->hub_pin_hi : run->pin_hi;
+        for (size_t k = lo; k <= hi && lo <= hi; k++)
+            for (size_t c = 0; c < run->stride; c++)
+                if (fn(s, run_dof(run, k) + c) != GRN_OK)
+                    return GRN_ENOMEM;
+    }
+    return GRN_OK;
+}
+
+static int wake_hub_dof(grn_sim *s, size_t d)
+{
+    if (s->asleep[d])
+        wake(s, d);
+    return GRN_OK;
+}
+
+static void wake_hub(grn_sim *s)
+{
+    for_hub_dofs(s, wake_hub_dof);
+    restore_pins(s);
+    s->ranges_dirty = 1;
+}
+
+static int hub_dof_at_rest(grn_sim *s, size_t d) { return s->v[d] == 0.0 ? GRN_OK : GRN_EINVAL; }
+
+/* Whether the general contacts (all between hub grains) are open. */
+static int general_contacts_open(const grn_sim *s)
+{
+    for (size_t g = 0; g < s->n_general; g++) {
+        const size_t c = s->general[g];
+        double z;
+        grn__kernel_overlaps(s, c, 1, &z);
+        if (z > DBL_EPSILON * DBL_EPSILON * (s->radius[s->ci[c]] + s->radius[s->cj[c]]))
+            return 0;
+    }
+    return 1;
+}
+
+/* Whether the pins of run r keep to themselves: their contacts open, and
+ * the contacts to their neighbours open with twice the wake margin. */
+static int pins_apart(const grn_sim *s, const grn__run *r)
+{
+    if (r->pin_lo > r->pin_hi)
+        return 1;
+    for (size_t k = r->pin_lo; k < r->pin_hi; k++)
+        if (run_overlap(s, r, k) > r->z_rest)
+            return 0;
+    if (r->pin_lo > 0 && may_close(s, r, r->pin_lo - 1, s->dt, SLEEP_HYSTERESIS))
+        return 0;
+    return !(r->pin_hi < r->count && may_close(s, r, r->pin_hi, s->dt, SLEEP_HYSTERESIS));
+}
+
+static int hub_may_sleep(grn_sim *s)
+{
+    int any = s->n_zero_dofs > 0;
+    for (size_t r = 0; r < s->n_runs; r++)
+        any |= s->runs[r].pin_lo <= s->runs[r].pin_hi;
+    if (!any || for_hub_dofs(s, hub_dof_at_rest) != GRN_OK || !general_contacts_open(s))
+        return 0;
+    for (size_t r = 0; r < s->n_runs; r++)
+        if (!pins_apart(s, &s->runs[r]))
+            return 0;
+    return 1;
+}
+
+static int put_hub_dof_to_sleep(grn_sim *s, size_t d) { return put_to_sleep(s, d); }
+
+/* Put the hub to sleep if it is at rest: the pins step aside (kept in
+ * hub_pin_lo/hi), so that windows, ranges and intervals leave them out. */
+static int settle_hub(grn_sim *s)
+{
+    s->hub_checked = 1;
+    if (!hub_may_sleep(s))
+        return GRN_OK;
+    if (for_hub_dofs(s, put_hub_dof_to_sleep) != GRN_OK)
+        return GRN_ENOMEM;
+    for (size_t r = 0; r < s->n_runs; r++) {
+        grn__run *run = &s->runs[r];
+        run->hub_pin_lo = run->pin_lo;
+        run->hub_pin_hi = run->pin_hi;
+        run->pin_lo = 1;
+        run->pin_hi = 0;
+    }
+    s->hub_asleep = 1;
+    return GRN_OK;
+}
+
 /* ---- waking ----------------------------------------------------------------- */
 
 void grn__sleep_forget(grn_sim *s)
 {
+    restore_pins(s);
+    s->hub_checked = 0;
     memset(s->asleep, 0, s->n_dof);
     s->n_flyers = 0;
     s->sleep_ke = 0.0;
@@ -304,6 +425,8 @@ static int awake(const grn__run *r, size_t k)
  * free flight) wake too. */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 {
+    if (s->hub_asleep && k >= r->hub_pin_lo && k <= r->hub_pin_hi)
+        wake_hub(s);
     size_t lo = k, hi = k;
     if (r->lo <= r->hi) {
         lo = r->lo < k ? r->lo : k;
@@ -417,6 +540,8 @@ static int settle_run(grn_sim *s, grn__run *r)
 int grn__sleep_settle(grn_sim *s)
 {
     s->settle_countdown = SETTLE_EVERY;
+    if (!s->hub_checked && settle_hub(s) != GRN_OK)
+        return GRN_ENOMEM;
     for (size_t r = 0; r < s->n_runs; r++)
         if (settle_run(s, &s->runs[r]) != GRN_OK)
             return GRN_ENOMEM;
@@ -472,7 +597,7 @@ static int build_ranges(grn_sim *s)
                 GRN_OK)
                 return GRN_ENOMEM;
     }
-    for (size_t k = 0; k < s->n_zero_dofs; k++)
+    for (size_t k = 0; k < s->n_zero_dofs && !s->hub_asleep; k++)
         if (push_range(s, &n, s->zero_dofs[k], s->zero_dofs[k] + 1) != GRN_OK)
             return GRN_ENOMEM;
     qsort(s->ranges, n, 2 * sizeof(size_t), cmp_range);
@@ -503,7 +628,7 @@ int grn__sleep_ranges(grn_sim *s, size_t *n_ranges, const size_t **ranges)
 
 size_t grn__sleep_awake_count(const grn_sim *s)
 {
-    size_t n = s->n_zero_dofs;
+    size_t n = s->hub_asleep ? 0 : s->n_zero_dofs;
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
         size_t iv[4], n_iv = grn__run_intervals(run, iv);

@@ -140,6 +140,42 @@ static void test_chain_sleeping_steps_only_the_wave(void **state)
     grn_network_destroy(net);
 }
 
+/* Until the wave comes near it, the junction of a Y is at rest: the hub
+ * (junction grain, the pinned grains of each chain, their contacts) sleeps,
+ * and the Y steps exactly the grains a lone chain would step for the same
+ * wave. After the wave has reached the junction the hub is awake. */
+static void test_quiet_junction_sleeps(void **state)
+{
+    (void)state;
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = 60.0;
+    grn_yjunction_layout layout = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *y = NULL;
+    assert_int_equal(grn_yjunction_build(&y, &yo, &layout), GRN_OK);
+    grn_network *chain = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
+    grn_sim *sy = make_sim(y, grn_integrator_verlet, 1e-9, 1);
+    grn_sim *sc = make_sim(chain, grn_integrator_verlet, 1e-9, 1);
+    assert_int_equal(grn_yjunction_strike(sy, &layout, GRN_YJUNCTION_MINUS, VIMP), GRN_OK);
+    assert_int_equal(grn_sim_strike_chain(sc, 0, VIMP), GRN_OK);
+    size_t awake_y, awake_c;
+    for (int k = 1; k <= 4; k++) {
+        assert_int_equal(grn_sim_advance_to(sy, 5e-6 * k), GRN_OK);
+        assert_int_equal(grn_sim_advance_to(sc, 5e-6 * k), GRN_OK);
+        assert_int_equal(grn_sim_awake_count(sy, &awake_y), GRN_OK);
+        assert_int_equal(grn_sim_awake_count(sc, &awake_c), GRN_OK);
+        assert_int_equal(awake_y, awake_c);
+    }
+    assert_int_equal(grn_sim_advance_to(sy, 90e-6), GRN_OK);
+    assert_int_equal(grn_sim_awake_count(sy, &awake_y), GRN_OK);
+    assert_true(awake_y >= 8); /* junction (2 dofs) and two pinned grains per chain */
+    if (sy->late_wakes != 0)
+        fail_msg("%llu late wakes", sy->late_wakes);
+    grn_sim_destroy(sy);
+    grn_sim_destroy(sc);
+    grn_network_destroy(y);
+    grn_network_destroy(chain);
+}
+
 /* gear5 keeps derivative history per dof and cannot sleep grains. */
 static void test_a_method_without_ranges_steps_every_grain(void **state)
 {
@@ -289,6 +325,7 @@ int main(void)
         cmocka_unit_test(test_chain_sleeping_matches_dense_for_every_sparse_method),
         cmocka_unit_test(test_chain_sleeping_steps_only_the_wave),
         cmocka_unit_test(test_a_method_without_ranges_steps_every_grain),
+        cmocka_unit_test(test_quiet_junction_sleeps),
         cmocka_unit_test(test_y_scenes_sleeping_match_dense),
         cmocka_unit_test(test_planar_y_scenes_sleeping_match_dense),
         cmocka_unit_test(test_free_flight_is_exact),
