@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # All benchmarks in one go (benchmarks print figures; they are never tests):
-# builds the project in Release and runs bench_chain, bench_sleep and
-# bench_sweep, writing their CSV into OUT (default build-bench/results).
+# builds the project in Release and runs bench_chain, bench_sleep,
+# bench_sweep and bench_awake, writing their CSV into OUT (default
+# build-bench/results).
 # With --peer it also runs the LAMMPS / scipy comparison (bench/peer/run.sh,
 # which installs those tools with apt-get if missing).
 #
@@ -14,7 +15,8 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRN_BUILD_TESTS=OFF >/dev/nu
 cmake --build "$build" --parallel "$(nproc)" >/dev/null
 mkdir -p "$out"
 echo "machine: $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
-for run in "examples/bench_chain" "examples/bench_sleep --csv" "bench/bench_sweep --csv"; do
+for run in "examples/bench_chain" "examples/bench_sleep --csv" "bench/bench_sweep --csv" \
+    "bench/bench_awake --csv"; do
     program=${run%% *}
     name=$(basename "$program")
     echo "== $name"

@@ -16,6 +16,8 @@
 /* Awake windows of at least this many contacts take the vectorised loop;
  * shorter ones the scalar one (a vector loop's set-up outweighs its gain). */
 #define CLOSED_LOOP_MIN 8
+/* Contacts tested together for "all open" by the dense Hertz loop. */
+#define HERTZ_GROUP 8
 
 static size_t min_size(size_t a, size_t b) { return a < b ? a : b; }
 
@@ -198,33 +200,47 @@ static double run_forces_batched(grn_sim *s, const grn__run *r, size_t lo, size_
 
 /* The built-in Hertz law on a uniform run, in one pass: overlap, the same
  * F = k z^{3/2} as force.c, and the acceleration from the two neighbouring
- * forces, for contacts lo .. hi-1. The force carried from one contact to
- * the next keeps this loop scalar, and open contacts (most of a chain at any
- * time) skip the square root: both faster than a vector square root on
- * common x86 cores. */
+ * forces, for contacts lo .. hi-1 (dense stepping: most contacts of a chain
+ * are open at any time). A group of HERTZ_GROUP contacts that are all open
+ * costs one well-predicted test and no square root; a group with a closed
+ * contact takes branch-free square roots, so that the mixed pattern behind
+ * a wave (gaps opening and closing) costs no branch mispredictions. */
 static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi,
                                const double *restrict q, double *restrict a)
 {
     const double *restrict qr = q + r->d0;
     double *restrict ar = a + r->d0;
     const double z0 = r->z0, im = r->im;
-    double f_behind = 0.0, q_here = qr[lo];
-    if (z0 == 0.0) { /* grains laid barely touching: the common case */
-        for (size_t m = lo; m < hi; m++) {
-            const double q_next = qr[m + 1], z = q_here - q_next;
-            const double f = z > 0.0 ? k * z * sqrt(z) : 0.0;
-            ar[m] = (f_behind - f) * im;
-            f_behind = f;
-            q_here = q_next;
+    double f_behind = 0.0;
+    size_t m = lo;
+    /* groups of HERTZ_GROUP contacts: one test per group for "all open",
+     * branch-free square roots inside a group that has a closed contact */
+    for (; m + HERTZ_GROUP <= hi; m += HERTZ_GROUP) {
+        double z[HERTZ_GROUP];
+        int any = 0;
+        for (size_t j = 0; j < HERTZ_GROUP; j++) {
+            z[j] = z0 + qr[m + j] - qr[m + j + 1];
+            any |= z[j] > 0.0;
         }
-        return f_behind;
+        if (!any) {
+            ar[m] = f_behind * im;
+            for (size_t j = 1; j < HERTZ_GROUP; j++)
+                ar[m + j] = 0.0;
+            f_behind = 0.0;
+            continue;
+        }
+        for (size_t j = 0; j < HERTZ_GROUP; j++) {
+            const double zp = z[j] > 0.0 ? z[j] : 0.0;
+            const double f = k * zp * sqrt(zp);
+            ar[m + j] = (f_behind - f) * im;
+            f_behind = f;
+        }
     }
-    for (size_t m = lo; m < hi; m++) {
-        const double q_next = qr[m + 1], z = z0 + q_here - q_next;
+    for (; m < hi; m++) {
+        const double z = z0 + qr[m] - qr[m + 1];
         const double f = z > 0.0 ? k * z * sqrt(z) : 0.0;
         ar[m] = (f_behind - f) * im;
         f_behind = f;
-        q_here = q_next;
     }
     return f_behind;
 }
