@@ -8,8 +8,9 @@
  *   bench_chain [--sizes N,N,...] [--work GRAIN_STEPS]
  *
  * Each size runs about GRAIN_STEPS grain-steps (default 3e7) per method;
- * library and floor alternate five times and the fastest of each is kept,
- * so both see the same machine load. A benchmark, not a test.
+ * library and floor alternate nine times (each going first in turn) and the
+ * fastest of each is kept, so both see the same machine load. A benchmark,
+ * not a test.
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -24,7 +25,7 @@
 #define GRAIN_M 0.517e-3
 #define DT 1e-9
 #define VIMP 1.0
-#define REPEATS 5
+#define REPEATS 9
 
 static double now(void)
 {
@@ -169,8 +170,15 @@ int main(int argc, char **argv)
         steps = steps < 10 ? 10 : steps;
         double best_lib = INFINITY, best_bare = INFINITY;
         for (int r = 0; r < REPEATS; r++) {
-            double tl = library_run(n, steps, GRN_PAPER_HERTZ_K);
-            double tb = bare_run(n, steps, GRN_PAPER_HERTZ_K);
+            /* alternate which goes first, so neither always follows the other */
+            double tl, tb;
+            if (r % 2) {
+                tb = bare_run(n, steps, GRN_PAPER_HERTZ_K);
+                tl = library_run(n, steps, GRN_PAPER_HERTZ_K);
+            } else {
+                tl = library_run(n, steps, GRN_PAPER_HERTZ_K);
+                tb = bare_run(n, steps, GRN_PAPER_HERTZ_K);
+            }
             best_lib = tl < best_lib ? tl : best_lib;
             best_bare = tb < best_bare ? tb : best_bare;
         }
