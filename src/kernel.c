@@ -307,20 +307,6 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
 
 /* ---- planar runs ---------------------------------------------------------- */
 
-/* Rest separation of contact k of a planar run. */
-static void planar_rest(const grn_sim *s, const grn__run *r, size_t k, double *sx, double *sy,
-                        double *L)
-{
-    if (r->uniform) {
-        *sx = r->sx, *sy = r->sy, *L = r->L;
-        return;
-    }
-    const size_t c = r->c0 + k;
-    *L = s->rest_len[c];
-    *sx = *L * s->normal[2 * c];
-    *sy = *L * s->normal[2 * c + 1];
-}
-
 /*
  * Force vector (fx, fy) on the second grain of a planar contact with rest
  * separation (sx, sy), |s| = L, relative displacement (ux, uy) and rest
@@ -356,7 +342,7 @@ static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size
     double behind[2] = {0.0, 0.0};
     for (size_t m = lo; m < hi; m++) {
         double sx, sy, L;
-        planar_rest(s, r, m, &sx, &sy, &L);
+        grn__planar_rest(s, r, m, &sx, &sy, &L);
         const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
         planar_hertz_force(k, r->uniform ? r->z0 : s->z0[r->c0 + m], sx, sy, L, ux, uy, f);
         ar[2 * m] = (behind[0] - f[0]) * imr[2 * m];
@@ -382,7 +368,7 @@ static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t 
         for (size_t k = 0; k < nb; k++) {
             const size_t m = b + k;
             double sx, sy, L;
-            planar_rest(s, r, m, &sx, &sy, &L);
+            grn__planar_rest(s, r, m, &sx, &sy, &L);
             const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
             const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
             s->nbuf[2 * k] = dx / D;

@@ -173,6 +173,20 @@ void grn__sim_grain_displacement(const grn_sim *sim, size_t g, double u[2]);
  * part and the sleeping dofs' kinetic energy. GRN_OK or GRN_ENOMEM. */
 int grn__sim_total_energy(grn_sim *sim, double *total);
 
+/* Rest separation (sx, sy) and its length L of contact k of a planar run. */
+static inline void grn__planar_rest(const grn_sim *s, const grn__run *r, size_t k, double *sx,
+                                    double *sy, double *L)
+{
+    if (r->uniform) {
+        *sx = r->sx, *sy = r->sy, *L = r->L;
+        return;
+    }
+    const size_t c = r->c0 + k;
+    *L = s->rest_len[c];
+    *sx = *L * s->normal[2 * c];
+    *sy = *L * s->normal[2 * c + 1];
+}
+
 /* Attach / detach an observer. */
 int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
                           void (*destroy)(void *), void *ctx, size_t stride);

@@ -11,8 +11,9 @@
  * (q + v (t - t_sleep)). In the plane, "does not approach" means the
  * distance of the two centres does not shrink now; two points in free
  * flight whose distance does not shrink never come closer (its square is a
- * convex quadratic in time), so that contact stays open. Before every step, a sleeping neighbour of the window
- * is woken if the contact could close within the step; the margin is three
+ * convex quadratic in time), so that contact stays open. Before every step,
+ * a sleeping neighbour of the window is woken if the contact could close
+ * within the step; the margin is three
  * times the distance the pair's speeds and the edge's acceleration can close
  * in a step; a contact found already closed with a sleeping grain is counted
  * as a late wake (none are expected: the tests check it). Falling asleep is
@@ -140,16 +141,6 @@ static double position_now(const grn_sim *s, size_t d)
     return s->asleep[d] ? s->q[d] + s->v[d] * (s->t - s->t_sleep[d]) : s->q[d];
 }
 
-/* Rest separation (sx, sy), length L, of contact k of a planar run. */
-static void planar_rest(const grn_sim *s, const grn__run *r, size_t k, double *sx, double *sy,
-                        double *L)
-{
-    const size_t c = r->c0 + k;
-    *L = s->rest_len[c];
-    *sx = *L * s->normal[2 * c];
-    *sy = *L * s->normal[2 * c + 1];
-}
-
 /* Relative displacement u_{k+1} - u_k of the grains of contact k now. */
 static void relative_now(const grn_sim *s, const grn__run *r, size_t k, double u[2])
 {
@@ -168,7 +159,7 @@ static double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
     if (r->stride == 1)
         return run_z0(s, r, k) - u[0];
     double sx, sy, L;
-    planar_rest(s, r, k, &sx, &sy, &L);
+    grn__planar_rest(s, r, k, &sx, &sy, &L);
     const double dx = sx + u[0], dy = sy + u[1];
     return run_z0(s, r, k) -
            (2.0 * (sx * u[0] + sy * u[1]) + u[0] * u[0] + u[1] * u[1]) /
@@ -210,7 +201,7 @@ static int approaching(const grn_sim *s, const grn__run *r, size_t k)
         return !(s->v[d] - s->v[e] <= 0.0);
     double u[2], sx, sy, L;
     relative_now(s, r, k, u);
-    planar_rest(s, r, k, &sx, &sy, &L);
+    grn__planar_rest(s, r, k, &sx, &sy, &L);
     const double rate = (sx + u[0]) * (s->v[e] - s->v[d]) + (sy + u[1]) * (s->v[e + 1] - s->v[d + 1]);
     return !(rate >= 0.0);
 }
