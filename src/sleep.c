@@ -287,23 +287,23 @@ static void restore_pins(grn_sim *s)
     s->hub_asleep = 0;
 }
 
-/* Every dof of the hub: the dofs outside runs, then the pinned grains' dofs
- * of each run (pins as kept while the hub sleeps); fn is called on each. */
+/* Call fn on every dof of the hub: the dofs outside runs, then the pinned
+ * grains' dofs of each run (the pins as kept while the hub sleeps). Stops at
+ * the first status other than GRN_OK and returns it. */
 static int for_hub_dofs(grn_sim *s, int (*fn)(grn_sim *, size_t))
 {
-    for (size_t k = 0; k < s->n_zero_dofs; k++)
-        if (fn(s, s->zero_dofs[k]) != GRN_OK)
-            return GRN_ENOMEM;
-    for (size_t r = 0; r < s->n_runs; r++) {
+    int rc = GRN_OK;
+    for (size_t k = 0; k < s->n_zero_dofs && rc == GRN_OK; k++)
+        rc = fn(s, s->zero_dofs[k]);
+    for (size_t r = 0; r < s->n_runs && rc == GRN_OK; r++) {
         const grn__run *run = &s->runs[r];
         const size_t lo = s->hub_asleep ? run->hub_pin_lo : run->pin_lo;
         const size_t hi = s->hub_asleep ? run->hub_pin_hi : run->pin_hi;
-        for (size_t k = lo; k <= hi && lo <= hi; k++)
-            for (size_t c = 0; c < run->stride; c++)
-                if (fn(s, run_dof(run, k) + c) != GRN_OK)
-                    return GRN_ENOMEM;
+        for (size_t k = lo; k <= hi && lo <= hi && rc == GRN_OK; k++)
+            for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
+                rc = fn(s, run_dof(run, k) + c);
     }
-    return GRN_OK;
+    return rc;
 }
 
 static int wake_hub_dof(grn_sim *s, size_t d)
@@ -320,7 +320,8 @@ static void wake_hub(grn_sim *s)
     s->ranges_dirty = 1;
 }
 
-static int hub_dof_at_rest(grn_sim *s, size_t d) { return s->v[d] == 0.0 ? GRN_OK : GRN_EINVAL; }
+/* GRN_OK when dof d is at rest, GRN_ESTATE (stop looking) when it moves. */
+static int hub_dof_at_rest(grn_sim *s, size_t d) { return s->v[d] == 0.0 ? GRN_OK : GRN_ESTATE; }
 
 /* Whether the general contacts (all between hub grains) are open. */
 static int general_contacts_open(const grn_sim *s)
@@ -362,8 +363,6 @@ static int hub_may_sleep(grn_sim *s)
     return 1;
 }
 
-static int put_hub_dof_to_sleep(grn_sim *s, size_t d) { return put_to_sleep(s, d); }
-
 /* Put the hub to sleep if it is at rest: the pins step aside (kept in
  * hub_pin_lo/hi), so that windows, ranges and intervals leave them out. */
 static int settle_hub(grn_sim *s)
@@ -371,8 +370,8 @@ static int settle_hub(grn_sim *s)
     s->hub_checked = 1;
     if (!hub_may_sleep(s))
         return GRN_OK;
-    if (for_hub_dofs(s, put_hub_dof_to_sleep) != GRN_OK)
-        return GRN_ENOMEM;
+    if (for_hub_dofs(s, put_to_sleep) != GRN_OK)
+        return GRN_ENOMEM; /* not expected: dofs at rest need no flyer entry */
     for (size_t r = 0; r < s->n_runs; r++) {
         grn__run *run = &s->runs[r];
         run->hub_pin_lo = run->pin_lo;
