@@ -58,7 +58,9 @@ typedef struct grn_sim_options {
     /**
      * 1 (default): chain grains at rest or in free flight whose contacts are
      * open cost nothing per step and wake before a neighbour touches them,
-     * in either model; results agree with dense stepping to round-off.
+     * in either model; grains outside chains (a junction) and their chain
+     * neighbours sleep together while all are at rest from the start.
+     * Results agree with dense stepping to round-off.
      * Needs an integrator with GRN_INTEGRATOR_SPARSE (all but gear5);
      * otherwise every grain is stepped.
      * 0: every grain is stepped.
