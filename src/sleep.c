@@ -149,21 +149,27 @@ static void relative_now(const grn_sim *s, const grn__run *r, size_t k, double u
     u[1] = r->stride == 2 ? position_now(s, e + 1) - position_now(s, d + 1) : 0.0;
 }
 
-/* Overlap of contact k of run r (between its grains k and k+1) now: the
- * run's linear overlap in the axial model, the exact one (kernel.c) in the
- * plane. */
-static double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
+/* Exact overlap of contact k of a planar run now (kernel.c's formula). */
+static double planar_run_overlap(const grn_sim *s, const grn__run *r, size_t k)
 {
-    double u[2];
+    double u[2], sx, sy, L;
     relative_now(s, r, k, u);
-    if (r->stride == 1)
-        return run_z0(s, r, k) - u[0];
-    double sx, sy, L;
     grn__planar_rest(s, r, k, &sx, &sy, &L);
     const double dx = sx + u[0], dy = sy + u[1];
     return run_z0(s, r, k) -
            (2.0 * (sx * u[0] + sy * u[1]) + u[0] * u[0] + u[1] * u[1]) /
                (sqrt(dx * dx + dy * dy) + L);
+}
+
+/* Overlap of contact k of run r (between its grains k and k+1) now: the
+ * run's linear overlap in the axial model (small enough to inline into the
+ * checks made every step), the exact one in the plane. */
+static inline double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
+{
+    if (r->stride != 1)
+        return planar_run_overlap(s, r, k);
+    const size_t d = r->d0 + k;
+    return run_z0(s, r, k) + position_now(s, d) - position_now(s, d + 1);
 }
 
 /* Magnitude of the vector x[d .. d+stride-1]. */
