@@ -20,16 +20,16 @@ typedef struct grn__run {
     size_t d0, count, c0;
     size_t stride;    /* dofs per grain: 1 (axial) or 2 (planar) */
     size_t law;
-    int shares_first; /* d0 is also written by an earlier run: add to it */
-    int shares_last;  /* d0+count likewise */
+    int shares_first; /* grain 0 is also written by an earlier run: add to it */
+    int shares_last;  /* grain count likewise */
     int uniform;      /* all z0, inverse masses (and planar rest separations) equal */
     double z0, im;    /* the uniform values */
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
-    /* awake dofs (offsets from d0): the window lo .. hi, which grows and
-     * shrinks with the motion (sleep.c), and the pinned dofs pin_lo ..
-     * pin_hi, which touch contacts outside the run and sleep only with the
-     * hub (sleep.c). Either is empty when its lo > hi.
-     * grn__run_intervals() merges them. */
+    /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
+     * window lo .. hi, which grows and shrinks with the motion (sleep.c),
+     * and the pinned grains pin_lo .. pin_hi, which touch contacts outside
+     * the run and sleep only with the hub (sleep.c). Either is empty when
+     * its lo > hi. grn__run_intervals() merges them. */
     size_t lo, hi, pin_lo, pin_hi;
     size_t hub_pin_lo, hub_pin_hi; /* the pins, kept while the hub sleeps */
     double z_rest; /* overlaps up to this count as open for sleeping (sleep.c) */
