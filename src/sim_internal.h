@@ -35,9 +35,10 @@ typedef struct grn__run {
     double z_rest; /* overlaps up to this count as open for sleeping (sleep.c) */
 } grn__run;
 
-/* The awake dofs of a run as at most two disjoint intervals [iv[2k],
- * iv[2k+1]] (offsets, inclusive), sorted, merged where they touch, so that
- * every contact between two awake dofs lies inside one interval. */
+/* The awake grains of a run as at most two disjoint intervals [iv[2k],
+ * iv[2k+1]] (grain indices in the run, inclusive), sorted, merged where they
+ * touch, so that every contact between two awake grains lies inside one
+ * interval. */
 static inline size_t grn__run_intervals(const grn__run *r, size_t iv[4])
 {
     size_t n = 0;
