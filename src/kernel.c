@@ -2,11 +2,13 @@
  * Force kernels. Chain contacts form runs (sim_internal.h) evaluated by
  * tight loops: in the axial model consecutive dofs with overlap
  * z0 + q[k] - q[k+1], in the planar model consecutive grains in the plane.
- * Every other contact is "general": z = z0 + sum_m c_m q[d_m] over at most four dofs, the
- * linearisation z = z0 - n.(u_j - u_i) of DESIGN section 4. Planar model:
+ * Every other contact is "general". Axial model: z = z0 + sum_m c_m q[d_m]
+ * over at most four dofs, the linearisation z = z0 - n.(u_j - u_i) of DESIGN
+ * section 4. Planar model (runs and general contacts):
  * z = z0 - (|s + du| - |s|), s the rest separation and du = u_j - u_i,
  * computed as (2 s.du + du.du) / (|s + du| + |s|) so that no round-off
- * appears at rest. Contacts go to their law in blocks of GRN_BLOCK.
+ * appears at rest. Contacts go to their law in blocks of GRN_BLOCK; the
+ * built-in Hertz law is evaluated inline.
  */
 #include <stdlib.h>
 #include <string.h>
