@@ -24,6 +24,10 @@
  * (compressed by 1e-4 d per contact, over 1000 steps, in which the release
  * from the free ends travels about 0.1 d), as ns per dof-step, dense and
  * with sleeping grains (all awake: the cost of a dof in an awake window).
+ * The very last line prices a scheme that stepped only the closed-contact
+ * dofs, in one contiguous window, with the library's per-step costs: for
+ * each run, right after it, a compressed chain of that many grains, all
+ * awake, for as many steps.
  * A benchmark, not a test.
  *
  *   bench_awake [--csv]
@@ -156,19 +160,19 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-#define COST_GRAINS 152
+#define COST_GRAINS 152 /* the Y's dofs */
 #define COST_STEPS 1000ull
 #define COST_REPEATS 20
 
-/* ns per dof-step of a chain of COST_GRAINS grains at rest, with each
- * contact open (squeeze 0) or closed by squeeze * d, dense or with sleeping
- * grains (which, every contact closed, all stay awake). Best of the repeats. */
-static double chain_cost(double squeeze, int sleep)
+/* ns per dof-step of a chain of n grains at rest, with each contact open
+ * (squeeze 0) or closed by squeeze * d, dense or with sleeping grains
+ * (which, every contact closed, all stay awake). Best of the repeats. */
+static double chain_cost(size_t n, double squeeze, int sleep)
 {
     grn_network *net = NULL;
     grn_sim *sim = NULL;
     grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
-    spec.n = COST_GRAINS;
+    spec.n = n;
     grn_sim_options so = GRN_SIM_OPTIONS_INIT;
     so.dt = DT;
     so.sleep = sleep;
@@ -180,7 +184,7 @@ static double chain_cost(double squeeze, int sleep)
     double best = INFINITY;
     for (int r = 0; r < COST_REPEATS && rc == GRN_OK; r++) {
         rc = grn_sim_reset(sim);
-        for (size_t g = 0; g < COST_GRAINS && rc == GRN_OK; g++) {
+        for (size_t g = 0; g < n && rc == GRN_OK; g++) {
             const double u[2] = {-squeeze * spec.diameter * (double)g, 0.0};
             rc = grn_sim_set_displacement(sim, g, u);
         }
@@ -196,7 +200,7 @@ static double chain_cost(double squeeze, int sleep)
         die("the cost chain", rc);
     grn_sim_destroy(sim);
     grn_network_destroy(net);
-    return 1e9 * best / ((double)COST_STEPS * COST_GRAINS);
+    return 1e9 * best / ((double)COST_STEPS * (double)n);
 }
 
 int main(int argc, char **argv)
@@ -212,7 +216,7 @@ int main(int argc, char **argv)
         printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
                "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
     double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
-    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0;
+    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0, packed_s = 0.0;
     for (int a = 0; a < N_ANGLES; a++) {
         grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
         yo.alpha_deg = 30.0 + 5.0 * a;
@@ -242,6 +246,11 @@ int main(int argc, char **argv)
             dof_steps += (double)c.dofs * (double)dense.steps;
             awake_steps += c.awake * (double)sleepy.steps;
             closed_steps += c.closed * (double)sleepy.steps;
+            /* this run's closed-contact dofs as one packed window, priced
+             * right after its dense and sleeping runs (same machine load) */
+            const size_t packed_n = (size_t)lround(c.closed);
+            packed_s += 1e-9 * chain_cost(packed_n, 1e-4, 1) * (double)packed_n *
+                        (double)sleepy.steps;
         }
         grn_network_destroy(net);
     }
@@ -253,8 +262,9 @@ int main(int argc, char **argv)
         printf("%5s %9s %5.0f %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", "all", "both",
                sum_dofs / n, sum_awake / n, sum_closed / n, sum_dofs / sum_closed, cpu_dense,
                cpu_sleep, cpu_dense / cpu_sleep);
-    const double open = chain_cost(0.0, 0), closed = chain_cost(1e-4, 0);
-    const double awake = chain_cost(1e-4, 1);
+    const double open = chain_cost(COST_GRAINS, 0.0, 0), closed = chain_cost(COST_GRAINS, 1e-4, 0);
+    const double awake = chain_cost(COST_GRAINS, 1e-4, 1);
+
     /* the sweep's cost per dof-step, dense and per awake dof with sleeping
      * grains; and the time of a scheme that stepped only the closed-contact
      * dofs, each at the cost of a dof in an awake window, with no overhead */
@@ -277,5 +287,13 @@ int main(int argc, char **argv)
                "the closed-contact dofs alone at %.3f ns each would take %.4f s: bound %.2f "
                "on the speed-up\n",
                dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s);
+    if (csv)
+        printf("# each run's closed-contact dofs as one packed awake window: %.4f s, bound %.2f\n",
+               packed_s, cpu_dense / packed_s);
+    else
+        printf("each run's closed-contact dofs as one packed awake window (a compressed chain of "
+               "that many grains, the library's per-step costs included): %.4f s, bound %.2f on "
+               "the speed-up\n",
+               packed_s, cpu_dense / packed_s);
     return 0;
 }
