@@ -6,42 +6,13 @@
  *
  * Where a tolerance is not round-off it is derived in the test's comment.
  */
-#include <float.h>
-#include <math.h>
-#include <setjmp.h>
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <string.h>
-
-#include <cmocka.h>
-
 #include "granular/granular.h"
+#include "test_util.h"
 
-#define SENTINEL (-12345.0)
+#define SENTINEL TU_SENTINEL
 /* Energy a wave brings to a grain is O(1) of E^I; below this nothing arrived
  * (the solitary wave's precursor falls off faster than exponentially). */
 #define NOTHING_ARRIVED 1e-6
-
-#define assert_near(got, want, tol)                                            \
-    do {                                                                       \
-        const double got_ = (got), want_ = (want), tol_ = (tol);              \
-        if (!(fabs(got_ - want_) <= tol_)) {                                   \
-            print_error("%s = %.17g, expected %.17g (difference %.3g, "        \
-                        "tolerance %.3g)\n",                                   \
-                        #got, got_, want_, got_ - want_, tol_);                \
-            fail();                                                            \
-        }                                                                      \
-    } while (0)
-
-#define assert_below(got, bound)                                               \
-    do {                                                                       \
-        const double got_ = (got), bound_ = (bound);                           \
-        if (!(got_ <= bound_)) {                                               \
-            print_error("%s = %.6g exceeds %.6g\n", #got, got_, bound_);       \
-            fail();                                                            \
-        }                                                                      \
-    } while (0)
 
 static grn_network *build_y(double alpha, grn_yjunction_layout *y)
 {
