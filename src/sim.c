@@ -459,8 +459,7 @@ int grn_sim_is_junction(const grn_sim *s, size_t g, int *is_junction)
     if (!s || !is_junction)
         return GRN_EINVAL;
     if (g >= s->n_grains)
-        return grn__fail(((grn_sim *)s)->err, GRN_ERANGE, "grain %zu: the simulation has %zu grains",
-                         g, s->n_grains);
+        return GRN_ERANGE; /* a const getter records no message (status.h) */
     *is_junction = s->junction_flag[g];
     return GRN_OK;
 }
@@ -560,15 +559,14 @@ static int get_grain_vector(const grn_sim *s, size_t g, double out[2], int veloc
     if (!s || !out)
         return GRN_EINVAL;
     if (g >= s->n_grains)
-        return grn__fail(((grn_sim *)s)->err, GRN_ERANGE, "grain %zu: the simulation has %zu grains",
-                         g, s->n_grains);
+        return GRN_ERANGE; /* a const getter records no message (status.h) */
     double x[2];
     if (velocity)
         grn__sim_grain_velocity(s, g, x);
     else
         grn__sim_grain_displacement(s, g, x);
     if (!grn__finite2(x))
-        return grn__fail(((grn_sim *)s)->err, GRN_EUNSTABLE, "grain %zu has a non-finite state", g);
+        return GRN_EUNSTABLE;
     out[0] = x[0];
     out[1] = x[1];
     return GRN_OK;

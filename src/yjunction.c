@@ -293,7 +293,10 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
         striker[k] = y->first[c] + y->n[c] - 1;
         int rc = grn_sim_velocity(sim, striker[k], before[k]);
         if (rc != GRN_OK)
-            return rc;
+            return grn__fail(sim->err, rc, "the striker of %s, grain %zu, %s",
+                             grn_yjunction_chain_name(c), striker[k],
+                             rc == GRN_ERANGE ? "is not in the simulation"
+                                              : "has no finite velocity");
     }
     for (size_t k = 0; k < roles.n_incident; k++) {
         int rc = grn_sim_strike_chain(sim, y->chain[roles.incident[k]], vimp);

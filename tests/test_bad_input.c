@@ -16,12 +16,12 @@
  * Cases marked "library disagrees" expect the code (or message) the header
  * documents; the library returns another one.
  *
- * library disagrees: status.h says that the objects a failed call was given
- * keep a message. Functions that take a const object (the count, property
- * and lookup getters of networks, chains and simulations, the energy
- * functions of probe.h, grn_integrator_get_tolerance()) record none, so
+ * Functions that take a const object (the count, property and lookup
+ * getters of networks, chains and simulations, the energy functions of
+ * probe.h, grn_integrator_get_tolerance()) record no message (status.h), so
  * their cases do not check for one (ERR_NONE); calls on non-const objects
- * do check it.
+ * do check it. test_sim_api checks that a const getter's failure leaves the
+ * last message as it was.
  */
 #include <float.h>
 #include <limits.h>

@@ -472,6 +472,29 @@ static void test_state_getters_reject_bad_input_and_leave_outputs(void **state)
     grn_network_destroy(net);
 }
 
+/* Getters take the simulation as const and never write to it (status.h): a
+ * failed getter leaves the last message of a failed non-const call as it
+ * was, so that several threads may read one simulation at once. */
+static void test_failed_getters_leave_the_last_message(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = small_chain(SMALL_N, &ch);
+    grn_sim *sim = tu_sim(net, 1e-9, GRN_MODEL_AXIAL);
+    assert_status(grn_sim_strike_chain(sim, ch + 1, 1.0), GRN_ERANGE);
+    char before[256];
+    snprintf(before, sizeof before, "%s", grn_sim_last_error(sim));
+    assert_true(before[0] != '\0');
+    double x[2];
+    int flag;
+    assert_status(grn_sim_velocity(sim, SMALL_N, x), GRN_ERANGE);
+    assert_status(grn_sim_displacement(sim, SMALL_N, x), GRN_ERANGE);
+    assert_status(grn_sim_is_junction(sim, SMALL_N, &flag), GRN_ERANGE);
+    assert_string_equal(grn_sim_last_error(sim), before);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
 static void test_strike_chain_sets_the_striker_and_rejects_bad_input(void **state)
 {
     (void)state;
@@ -1188,6 +1211,7 @@ int main(void)
         cmocka_unit_test(test_planar_model_accepts_any_direction),
         cmocka_unit_test(test_set_displacement_rejects_bad_input_and_keeps_state),
         cmocka_unit_test(test_state_getters_reject_bad_input_and_leave_outputs),
+        cmocka_unit_test(test_failed_getters_leave_the_last_message),
         cmocka_unit_test(test_strike_chain_sets_the_striker_and_rejects_bad_input),
         cmocka_unit_test(test_step_counts_steps_and_time),
         cmocka_unit_test(test_advance_to_lands_exactly_on_t_end),

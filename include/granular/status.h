@@ -6,7 +6,9 @@
  * every error is negative. Functions return a status and deliver results
  * through out-parameters; on error, the objects they were given are left as
  * they were and keep a message describing the failure (see the
- * `*_last_error` function of each object).
+ * `*_last_error` function of each object). Functions that take their object
+ * as const (getters, probes' energy functions) record no message: they never
+ * write to it, so several threads may call them on one object at once.
  */
 #ifndef GRANULAR_STATUS_H
 #define GRANULAR_STATUS_H
