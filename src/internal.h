@@ -27,6 +27,15 @@ static inline void grn__clear_error(char *buf) { buf[0] = '\0'; }
 /** x is finite and > 0. */
 static inline int grn__positive(double x) { return isfinite(x) && x > 0.0; }
 
+/* 2 s.u + u.u = |s + u|^2 - |s|^2: the numerator of a contact's stretch
+ * |s + u| - |s| = (2 s.u + u.u) / (|s + u| + |s|), s the rest separation and
+ * u the relative displacement, in the form free of cancellation at small u
+ * (the planar model's overlaps, DESIGN section 4). */
+static inline double grn__stretch_numerator(double sx, double sy, double ux, double uy)
+{
+    return 2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy;
+}
+
 /** Both components finite. */
 static inline int grn__finite2(const double v[2])
 {

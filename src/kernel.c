@@ -319,7 +319,7 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
 static void planar_hertz_force(double k, double z0, double sx, double sy, double L, double ux,
                                double uy, double f[2])
 {
-    const double num = 2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy;
+    const double num = grn__stretch_numerator(sx, sy, ux, uy);
     f[0] = f[1] = 0.0;
     if (z0 == 0.0 && num >= 0.0)
         return;
@@ -375,7 +375,7 @@ static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t 
             const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
             s->nbuf[2 * k] = dx / D;
             s->nbuf[2 * k + 1] = dy / D;
-            s->zbuf[k] = s->z0[r->c0 + m] - (2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy) / (D + L);
+            s->zbuf[k] = s->z0[r->c0 + m] - grn__stretch_numerator(sx, sy, ux, uy) / (D + L);
         }
         law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
         for (size_t k = 0; k < nb; k++) {
@@ -450,7 +450,7 @@ static double planar_overlap(const grn_sim *s, size_t c, const double *q, double
     const double D = sqrt(dx * dx + dy * dy);
     n[0] = dx / D;
     n[1] = dy / D;
-    return s->z0[c] - (2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy) / (D + L);
+    return s->z0[c] - grn__stretch_numerator(sx, sy, ux, uy) / (D + L);
 }
 
 static void axial_scatter(grn_sim *s, size_t c, double F, double *a)
@@ -509,7 +509,7 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
         const double L = s->rest_len[c];
         const double sx = L * s->normal[2 * c], sy = L * s->normal[2 * c + 1];
         const double ux = q[dj] - q[di], uy = q[dj + 1] - q[di + 1];
-        const double num = 2.0 * (sx * ux + sy * uy) + ux * ux + uy * uy;
+        const double num = grn__stretch_numerator(sx, sy, ux, uy);
         if (s->z0[c] == 0.0 && num >= 0.0)
             continue;
         const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);

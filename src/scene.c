@@ -155,7 +155,7 @@ static double stretch(const double s[2], const double du[2])
 {
     const double dx = s[0] + du[0], dy = s[1] + du[1];
     const double L = sqrt(s[0] * s[0] + s[1] * s[1]), D = sqrt(dx * dx + dy * dy);
-    return (2.0 * (s[0] * du[0] + s[1] * du[1]) + du[0] * du[0] + du[1] * du[1]) / (D + L);
+    return grn__stretch_numerator(s[0], s[1], du[0], du[1]) / (D + L);
 }
 
 /* What the axial model gets wrong in the overlap: the exact stretch minus

@@ -157,8 +157,7 @@ static double planar_run_overlap(const grn_sim *s, const grn__run *r, size_t k)
     grn__planar_rest(s, r, k, &sx, &sy, &L);
     const double dx = sx + u[0], dy = sy + u[1];
     return run_z0(s, r, k) -
-           (2.0 * (sx * u[0] + sy * u[1]) + u[0] * u[0] + u[1] * u[1]) /
-               (sqrt(dx * dx + dy * dy) + L);
+           grn__stretch_numerator(sx, sy, u[0], u[1]) / (sqrt(dx * dx + dy * dy) + L);
 }
 
 /* Overlap of contact k of run r (between its grains k and k+1) now: the
