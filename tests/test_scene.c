@@ -14,20 +14,11 @@
  * (the solitary wave's precursor falls off faster than exponentially). */
 #define NOTHING_ARRIVED 1e-6
 
-static grn_network *build_y(double alpha, grn_yjunction_layout *y)
-{
-    grn_yjunction_options o = GRN_YJUNCTION_OPTIONS_INIT;
-    o.alpha_deg = alpha;
-    grn_network *net = NULL;
-    assert_int_equal(grn_yjunction_build(&net, &o, y), GRN_OK);
-    return net;
-}
-
 static grn_scene_result measure(double alpha, grn_yjunction_scene scene, grn_scene_model model,
                                 double dt)
 {
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(alpha, &y);
+    grn_network *net = tu_paper_y(alpha, &y);
     grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
     o.scene = scene;
     o.model = model;
@@ -110,7 +101,7 @@ static void test_settle_time_checks(void **state)
 {
     (void)state;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(85.0, &y);
+    grn_network *net = tu_paper_y(85.0, &y);
     grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
     o.model = GRN_SCENE_MODEL_AXIAL;
     o.settle_tau = 120.0;
@@ -188,7 +179,7 @@ static void test_lands_on_t_end_at_a_coarse_step(void **state)
 {
     (void)state;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(85.0, &y);
+    grn_network *net = tu_paper_y(85.0, &y);
     grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
     o.scene = GRN_YJUNCTION_MINUS;
     o.model = GRN_SCENE_MODEL_AXIAL;
@@ -220,7 +211,7 @@ static void check_single_conserves(grn_model model)
 {
     const double alpha = 40.0, vimp = 1.0;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(alpha, &y);
+    grn_network *net = tu_paper_y(alpha, &y);
     grn_sim_options so = GRN_SIM_OPTIONS_INIT;
     so.model = model;
     grn_sim *sim = NULL;
@@ -355,7 +346,7 @@ static void test_options_rejected(void **state)
 {
     (void)state;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(45.0, &y);
+    grn_network *net = tu_paper_y(45.0, &y);
     const grn_scene_options base = GRN_SCENE_OPTIONS_INIT;
     grn_scene_options o = base;
     o.struct_size = 4;
@@ -432,7 +423,7 @@ static void test_measure_sim_checks(void **state)
 {
     (void)state;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(45.0, &y);
+    grn_network *net = tu_paper_y(45.0, &y);
     grn_sim *sim = NULL;
     assert_int_equal(grn_sim_create(&sim, net, NULL), GRN_OK); /* axial */
     grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
@@ -470,7 +461,7 @@ static void test_model_names_and_tau(void **state)
     assert_null(grn_scene_model_name((grn_scene_model)3));
 
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = build_y(45.0, &y);
+    grn_network *net = tu_paper_y(45.0, &y);
     double tau = SENTINEL;
     assert_int_equal(grn_scene_tau(&y, 1.0, &tau), GRN_OK);
     assert_near(tau, pow(0.517e-3 / GRN_PAPER_HERTZ_K, 0.4), 1e-15);

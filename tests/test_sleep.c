@@ -147,11 +147,8 @@ static void test_chain_sleeping_steps_only_the_wave(void **state)
 static void test_quiet_junction_sleeps(void **state)
 {
     (void)state;
-    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
-    yo.alpha_deg = 60.0;
     grn_yjunction_layout layout = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *y = NULL;
-    assert_int_equal(grn_yjunction_build(&y, &yo, &layout), GRN_OK);
+    grn_network *y = tu_paper_y(60.0, &layout);
     grn_network *chain = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
     grn_sim *sy = make_sim(y, grn_integrator_verlet, 1e-9, 1);
     grn_sim *sc = make_sim(chain, grn_integrator_verlet, 1e-9, 1);
@@ -217,11 +214,8 @@ static grn_sim *perturbed_dense(const grn_network *net, grn_model model,
  * one coordinate rounding away. */
 static void check_y_scenes(grn_model model, double alpha)
 {
-    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
-    yo.alpha_deg = alpha;
     grn_yjunction_layout layout = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = NULL;
-    assert_int_equal(grn_yjunction_build(&net, &yo, &layout), GRN_OK);
+    grn_network *net = tu_paper_y(alpha, &layout);
     const double dt = 1e-9, t_end = 150e-6;
     const grn_yjunction_scene scenes[] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS,
                                           GRN_YJUNCTION_SINGLE};

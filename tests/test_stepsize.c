@@ -279,12 +279,9 @@ static double transmission(const grn_network *net, const grn_yjunction_layout *y
 static void test_advised_step_reaches_the_target_on_the_y(void **state)
 {
     (void)state;
-    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
-    yo.alpha_deg = 60.0;
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-    grn_network *net = NULL;
+    grn_network *net = tu_paper_y(60.0, &y);
     double tau, dt;
-    assert_ok(grn_yjunction_build(&net, &yo, &y));
     assert_ok(grn_scene_tau(&y, 1.0, &tau));
     const double ref = transmission(net, &y, grn_integrator_forest_ruth, tau / 4000.0);
     const double spread = fabs(transmission(net, &y, grn_integrator_yoshida6, tau / 2000.0) - ref);

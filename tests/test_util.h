@@ -26,6 +26,7 @@
 #include "granular/probe.h"
 #include "granular/sim.h"
 #include "granular/status.h"
+#include "granular/yjunction.h"
 
 /* The paper's grains (DESIGN section 2). */
 #define TU_MASS 0.517e-3   /* kg */
@@ -89,6 +90,16 @@ static inline grn_network *tu_paper_chain(double k, size_t *chain)
     grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
     assert_ok(grn_force_law_hertz(k, &spec.law));
     assert_ok(grn_chain_add(net, &spec, chain));
+    return net;
+}
+
+/* A network holding the paper's Y at branch angle alpha (degrees). */
+static inline grn_network *tu_paper_y(double alpha, grn_yjunction_layout *layout)
+{
+    grn_yjunction_options o = GRN_YJUNCTION_OPTIONS_INIT;
+    o.alpha_deg = alpha;
+    grn_network *net = NULL;
+    assert_ok(grn_yjunction_build(&net, &o, layout));
     return net;
 }
 
