@@ -376,7 +376,7 @@ void grn_sim_destroy(grn_sim *s)
                       s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->runs,
                       s->general, s->zero_dofs, s->region_n, s->region_grains,
                       s->chain_first, s->chain_n, s->chain_axis, s->junctions, s->ws,
-                      s->t_sleep, s->asleep, s->flyers, s->ranges};
+                      s->t_sleep, s->asleep, s->flyers, s->ranges, s->edges};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(arrays[k]);
     free(s);

@@ -63,6 +63,14 @@ static inline size_t grn__run_intervals(const grn__run *r, size_t iv[4])
     return n;
 }
 
+/* A window edge (sleep.c): the contact k0 of run `run` that joins an awake
+ * interval to the sleeping grain `grain` beyond it, looked at in direction
+ * dir (+1: the interval lies at k0 + 1 and beyond, -1: at k0 and before). */
+typedef struct grn__edge {
+    size_t run, k0, grain;
+    int dir;
+} grn__edge;
+
 /* A callback run after every `stride` steps (trace probes). */
 typedef struct grn__observer {
     int (*fn)(void *ctx, const grn_sim *sim);
@@ -144,6 +152,9 @@ struct grn_sim {
     size_t *ranges;       /* awake dof ranges handed to the integrator */
     size_t n_ranges, cap_ranges;
     int ranges_dirty;
+    grn__edge *edges;     /* the window edges, rebuilt when windows changed */
+    size_t n_edges;
+    int edges_dirty;
     double sleep_ke;      /* kinetic energy of the sleeping dofs */
     /* the hub: the dofs outside runs, the pinned grains and the general
      * contacts between them, asleep together while at rest (sleep.c) */

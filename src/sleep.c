@@ -54,6 +54,13 @@
 
 /* ---- set-up --------------------------------------------------------------- */
 
+/* The awake set changed: the ranges and the window edges are out of date. */
+static void windows_changed(grn_sim *s)
+{
+    s->ranges_dirty = 1;
+    s->edges_dirty = 1;
+}
+
 /* First dof of grain k of run r. */
 static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * k; }
 
@@ -123,7 +130,10 @@ int grn__sleep_setup(grn_sim *s)
         setup_rest_overlap(s, &s->runs[r]);
     s->t_sleep = calloc(s->n_dof, sizeof(double));
     s->asleep = calloc(s->n_dof, 1);
-    if (!s->t_sleep || !s->asleep)
+    /* at most two intervals per run (grn__run_intervals()), two edges each */
+    s->edges = malloc((4 * s->n_runs + 1) * sizeof *s->edges);
+    s->edges_dirty = 1;
+    if (!s->t_sleep || !s->asleep || !s->edges)
         return GRN_ENOMEM;
     return setup_pins(s);
 }
@@ -244,7 +254,7 @@ static void wake(grn_sim *s, size_t d)
     s->q[d] = position_now(s, d);
     s->asleep[d] = 0;
     s->sleep_ke -= dof_kinetic(s, d);
-    s->ranges_dirty = 1;
+    windows_changed(s);
 }
 
 static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
@@ -265,7 +275,7 @@ static int put_to_sleep(grn_sim *s, size_t d)
     s->asleep[d] = 1;
     s->t_sleep[d] = s->t;
     s->sleep_ke += dof_kinetic(s, d);
-    s->ranges_dirty = 1;
+    windows_changed(s);
     return GRN_OK;
 }
 
@@ -322,7 +332,7 @@ static void wake_hub(grn_sim *s)
 {
     for_hub_dofs(s, wake_hub_dof);
     restore_pins(s);
-    s->ranges_dirty = 1;
+    windows_changed(s);
 }
 
 /* GRN_OK when dof d is at rest, GRN_ESTATE (stop looking) when it moves. */
@@ -401,7 +411,7 @@ void grn__sleep_forget(grn_sim *s)
         s->runs[r].lo = 0;
         s->runs[r].hi = s->runs[r].count;
     }
-    s->ranges_dirty = 1;
+    windows_changed(s);
 }
 
 void grn__sleep_wake_all(grn_sim *s)
@@ -442,30 +452,50 @@ static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
     wake_into_window(s, r, grain);
 }
 
-/* Wake one sleeping neighbour of an awake interval that a step of h may
- * reach; 1 if one woke. */
-static int wake_one(grn_sim *s, grn__run *r, double h)
+/* The edges of every run's awake intervals that have a sleeping grain
+ * beyond them, in the order of the runs and, within a run, of its
+ * intervals (left edge first). */
+static void build_edges(grn_sim *s)
 {
-    size_t iv[4], n = grn__run_intervals(r, iv);
-    for (size_t k = 0; k < n; k++) {
-        size_t a = iv[2 * k], b = iv[2 * k + 1];
-        if (a > 0 && reach_may_close(s, r, a - 1, +1, h, 1.0)) {
-            wake_behind(s, r, a - 1, a - 1);
-            return 1;
+    size_t n = 0;
+    for (size_t r = 0; r < s->n_runs; r++) {
+        const grn__run *run = &s->runs[r];
+        size_t iv[4], n_iv = grn__run_intervals(run, iv);
+        for (size_t k = 0; k < n_iv; k++) {
+            const size_t a = iv[2 * k], b = iv[2 * k + 1];
+            if (a > 0)
+                s->edges[n++] = (grn__edge){r, a - 1, a - 1, +1};
+            if (b < run->count)
+                s->edges[n++] = (grn__edge){r, b, b + 1, -1};
         }
-        if (b < r->count && reach_may_close(s, r, b, -1, h, 1.0)) {
-            wake_behind(s, r, b, b + 1);
+    }
+    s->n_edges = n;
+    s->edges_dirty = 0;
+}
+
+/* Wake one sleeping neighbour of an awake interval that a step of h may
+ * reach; 1 if one woke (the edges are then out of date). */
+static int wake_one(grn_sim *s, double h)
+{
+    for (size_t k = 0; k < s->n_edges; k++) {
+        const grn__edge *e = &s->edges[k];
+        grn__run *r = &s->runs[e->run];
+        if (reach_may_close(s, r, e->k0, e->dir, h, 1.0)) {
+            wake_behind(s, r, e->k0, e->grain);
             return 1;
         }
     }
     return 0;
 }
 
+/* The window edges are kept from step to step (build_edges()): the checks
+ * of a step then cost a pass over a short list. */
 void grn__sleep_wake_before_step(grn_sim *s, double h)
 {
-    for (size_t r = 0; r < s->n_runs; r++)
-        while (wake_one(s, &s->runs[r], h))
-            ;
+    do {
+        if (s->edges_dirty)
+            build_edges(s);
+    } while (wake_one(s, h));
 }
 
 /* ---- falling asleep ------------------------------------------------------------ */
