@@ -24,6 +24,10 @@
  * (compressed by 1e-4 d per contact, over 1000 steps, in which the release
  * from the free ends travels about 0.1 d), as ns per dof-step, dense and
  * with sleeping grains (all awake: the cost of a dof in an awake window).
+ * From the same figures: the time per sleeping step that a speed-up of 5
+ * leaves for everything but the closed dofs' own arithmetic (wake checks,
+ * window set-up, the rest of the step), beside what sleeping grains spend
+ * on it now.
  * The very last line prices a scheme that stepped only the closed-contact
  * dofs, in one contiguous window, with the library's per-step costs: for
  * each run, right after it, a compressed chain of that many grains, all
@@ -216,7 +220,7 @@ int main(int argc, char **argv)
         printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
                "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
     double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
-    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0, packed_s = 0.0;
+    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0, packed_s = 0.0, steps = 0.0;
     for (int a = 0; a < N_ANGLES; a++) {
         grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
         yo.alpha_deg = 30.0 + 5.0 * a;
@@ -246,6 +250,7 @@ int main(int argc, char **argv)
             dof_steps += (double)c.dofs * (double)dense.steps;
             awake_steps += c.awake * (double)sleepy.steps;
             closed_steps += c.closed * (double)sleepy.steps;
+            steps += (double)sleepy.steps;
             /* this run's closed-contact dofs as one packed window, priced
              * right after its dense and sleeping runs (same machine load) */
             const size_t packed_n = (size_t)lround(c.closed);
@@ -270,6 +275,8 @@ int main(int argc, char **argv)
      * dofs, each at the cost of a dof in an awake window, with no overhead */
     const double dense_ns = 1e9 * cpu_dense / dof_steps, sleep_ns = 1e9 * cpu_sleep / awake_steps;
     const double ideal_s = 1e-9 * awake * closed_steps;
+    /* what a 5x speed-up leaves per sleeping step beyond that arithmetic */
+    const double spare_ns = 1e9 * (cpu_dense / 5.0 - ideal_s) / steps;
     if (csv)
         printf("# %d-grain chain, ns per dof-step: dense open %.3f, dense closed %.3f, "
                "sleeping grains all awake and closed %.3f\n",
@@ -280,13 +287,17 @@ int main(int argc, char **argv)
                COST_GRAINS, open, closed, awake);
     if (csv)
         printf("# sweep: dense %.3f ns per dof-step, sleeping %.3f ns per awake dof-step; "
-               "closed dofs alone at %.3f ns: %.4f s, bound %.2f\n",
-               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s);
+               "closed dofs alone at %.3f ns: %.4f s, bound %.2f; 5x leaves %.1f ns per step "
+               "besides, sleeping spends %.1f\n",
+               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s, spare_ns,
+               1e9 * (cpu_sleep - ideal_s) / steps);
     else
         printf("sweep: dense %.3f ns per dof-step, sleeping grains %.3f ns per awake dof-step; "
                "the closed-contact dofs alone at %.3f ns each would take %.4f s: bound %.2f "
-               "on the speed-up\n",
-               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s);
+               "on the speed-up; a speed-up of 5 leaves %.1f ns per step for everything "
+               "besides (sleeping grains spend %.1f)\n",
+               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s, spare_ns,
+               1e9 * (cpu_sleep - ideal_s) / steps);
     if (csv)
         printf("# each run's closed-contact dofs as one packed awake window: %.4f s, bound %.2f\n",
                packed_s, cpu_dense / packed_s);

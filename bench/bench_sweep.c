@@ -13,7 +13,11 @@
  *
  * For each: processor seconds summed over the runs, wall seconds, and the
  * largest |delta gamma_T| and |delta gamma_R| against the reference (for the
- * axial row, against the axial reference). A benchmark, not a test.
+ * axial row, against the axial reference). The variants run in PASSES
+ * passes, each pass starting one variant further along, and each variant
+ * keeps its fastest processor and wall times: on a noisy machine a ratio of
+ * two variants then compares their best, not two different minutes. A
+ * benchmark, not a test.
  *
  *   bench_sweep [--csv]
  */
@@ -28,6 +32,7 @@
 
 #define N_ANGLES 12
 #define N_RUNS (2 * N_ANGLES)
+#define PASSES 3
 
 typedef struct variant {
     const char *name;
@@ -108,9 +113,22 @@ int main(int argc, char **argv)
     };
     const size_t nv = sizeof variants / sizeof variants[0];
     static grn_scene_result res[sizeof variants / sizeof variants[0]][N_RUNS];
-    double wall_s[sizeof variants / sizeof variants[0]];
-    for (size_t v = 0; v < nv; v++)
-        sweep(&variants[v], res[v], &wall_s[v]);
+    static grn_scene_result pass_res[N_RUNS];
+    double cpu_s[sizeof variants / sizeof variants[0]], wall_s[sizeof variants / sizeof variants[0]];
+    for (size_t p = 0; p < PASSES; p++)
+        for (size_t i = 0; i < nv; i++) {
+            const size_t v = (i + p) % nv;
+            double w;
+            sweep(&variants[v], pass_res, &w);
+            const double c = cpu_of(pass_res);
+            if (p == 0) {
+                memcpy(res[v], pass_res, sizeof pass_res);
+                cpu_s[v] = c;
+                wall_s[v] = w;
+            }
+            cpu_s[v] = fmin(cpu_s[v], c);
+            wall_s[v] = fmin(wall_s[v], w);
+        }
     if (csv)
         printf("variant,dt_s,threads,cpu_s,wall_s,max_dgamma_T,max_dgamma_R\n");
     else
@@ -121,10 +139,10 @@ int main(int argc, char **argv)
         double dt_ = max_diff(res[v], ref, 0), dr = max_diff(res[v], ref, 1);
         if (csv)
             printf("%s,%g,%u,%.4f,%.4f,%.3e,%.3e\n", variants[v].name, variants[v].dt,
-                   variants[v].threads, cpu_of(res[v]), wall_s[v], dt_, dr);
+                   variants[v].threads, cpu_s[v], wall_s[v], dt_, dr);
         else
             printf("%-20s %8g %7u %8.3f %8.3f %13.2e %13.2e\n", variants[v].name, variants[v].dt,
-                   variants[v].threads, cpu_of(res[v]), wall_s[v], dt_, dr);
+                   variants[v].threads, cpu_s[v], wall_s[v], dt_, dr);
     }
     return 0;
 }
