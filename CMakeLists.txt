@@ -24,6 +24,7 @@ option(GRN_BUILD_EXAMPLES "Build the example programs" ON)
 option(GRN_BUILD_TESTS "Build the tests (needs cmocka)" ON)
 option(GRN_WERROR "Treat warnings as errors" OFF)
 option(GRN_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(GRN_DISPATCH "Also compile the hot vector loops for AVX2 and AVX-512, chosen when the library is loaded (x86-64, glibc)" ON)
 set(GRN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(GRN_COVERAGE "Instrument for line coverage (gcov)" OFF)
 
@@ -41,7 +42,7 @@ include(GNUInstallDirs)
 # floors are compiled exactly like the library.
 add_library(granular_flags INTERFACE)
 target_compile_options(granular_flags INTERFACE
-  $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -fno-math-errno>)
+  $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -fno-math-errno -ffp-contract=off>)
 if(GRN_WERROR)
   target_compile_options(granular_flags INTERFACE $<$<C_COMPILER_ID:GNU,Clang>:-Werror>)
 endif()
@@ -72,6 +73,9 @@ target_include_directories(granular_objects
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(granular_objects PRIVATE granular_flags)
 target_compile_definitions(granular_objects PRIVATE GRN_BUILDING_SHARED)
+if(GRN_DISPATCH)
+  target_compile_definitions(granular_objects PRIVATE GRN_DISPATCH)
+endif()
 
 set(GRN_INSTALL_TARGETS)
 function(grn_library_target name type)

@@ -2,7 +2,7 @@
  * bench_ab: two builds of the library, side by side in one process. It loads
  * two libgranular shared objects (dlopen, each with its own symbols) and
  * times the paper's 24-run sweep (alpha = 30..85 step 5, "+" and "-",
- * velocity Verlet, dt = 1e-9 s) with each, alternating run by run (each
+ * velocity Verlet at dt = 1e-9 s unless told otherwise) with each, alternating run by run (each
  * library going first in turn), for several passes; each run keeps its
  * fastest time per library. On a shared machine whose speed drifts from
  * minute to minute this compares two builds within seconds of each other,
@@ -10,6 +10,7 @@
  * their ratio. A benchmark, not a test.
  *
  *   bench_ab LIB_A LIB_B [--passes N] [--model axial|planar|auto] [--dense]
+ *            [--integrator NAME] [--dt S]
  *
  * e.g. bench_ab old/libgranular.so build/libgranular.so --passes 5
  */
@@ -29,12 +30,23 @@ typedef int (*build_fn)(grn_network **, const grn_yjunction_options *, grn_yjunc
 typedef int (*measure_fn)(const grn_network *, const grn_yjunction_layout *,
                           const grn_scene_options *, grn_scene_result *, char *, size_t);
 typedef void (*destroy_fn)(grn_network *);
+typedef int (*find_fn)(const char *, const grn_integrator_type **);
+
+/* What each run is measured with (the integrator is looked up in each
+ * library: its type object lives there). */
+typedef struct setting {
+    grn_scene_model model;
+    int sleep;
+    const char *integrator; /* NULL: the default, velocity Verlet */
+    double dt;
+} setting;
 
 typedef struct library {
     const char *path;
     build_fn build;
     measure_fn measure;
     destroy_fn destroy;
+    find_fn find;
     double best[N_RUNS]; /* fastest processor time of each run */
 } library;
 
@@ -63,6 +75,7 @@ static void load(library *lib, const char *path)
     symbol(h, "grn_yjunction_build", &lib->build, sizeof lib->build);
     symbol(h, "grn_scene_measure", &lib->measure, sizeof lib->measure);
     symbol(h, "grn_network_destroy", &lib->destroy, sizeof lib->destroy);
+    symbol(h, "grn_integrator_find", &lib->find, sizeof lib->find);
 }
 
 static double cpu_now(void)
@@ -73,7 +86,7 @@ static double cpu_now(void)
 }
 
 /* Processor seconds of run k (angle k / 2, "+" for even k) with lib. */
-static double time_run(const library *lib, int k, grn_scene_model model, int sleep)
+static double time_run(const library *lib, int k, const setting *set)
 {
     grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
     yo.alpha_deg = 30.0 + 5.0 * (k / 2);
@@ -83,8 +96,11 @@ static double time_run(const library *lib, int k, grn_scene_model model, int sle
         die(lib->path, "building the Y failed");
     grn_scene_options so = GRN_SCENE_OPTIONS_INIT;
     so.scene = k % 2 ? GRN_YJUNCTION_MINUS : GRN_YJUNCTION_PLUS;
-    so.model = model;
-    so.sleep = sleep;
+    so.model = set->model;
+    so.sleep = set->sleep;
+    so.dt = set->dt;
+    if (set->integrator && lib->find(set->integrator, &so.integrator) != GRN_OK)
+        die(set->integrator, "no such integrator");
     grn_scene_result r = GRN_SCENE_RESULT_INIT;
     char message[256];
     const double t0 = cpu_now();
@@ -126,7 +142,7 @@ static int parse_model(const char *s, grn_scene_model *m)
 static void usage(void)
 {
     fprintf(stderr, "usage: bench_ab LIB_A LIB_B [--passes N] [--model axial|planar|auto] "
-                    "[--dense]\n");
+                    "[--dense] [--integrator NAME] [--dt S]\n");
     exit(2);
 }
 
@@ -134,8 +150,8 @@ int main(int argc, char **argv)
 {
     if (argc < 3)
         usage();
-    int passes = 3, sleep = 1;
-    grn_scene_model model = GRN_SCENE_MODEL_AXIAL;
+    int passes = 3;
+    setting set = {GRN_SCENE_MODEL_AXIAL, 1, NULL, 1e-9};
     for (int i = 3; i < argc; i++) {
         if (strcmp(argv[i], "--passes") == 0 && i + 1 < argc) {
             char *end;
@@ -144,10 +160,17 @@ int main(int argc, char **argv)
                 usage();
             passes = (int)n;
         } else if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
-            if (!parse_model(argv[++i], &model))
+            if (!parse_model(argv[++i], &set.model))
                 usage();
         } else if (strcmp(argv[i], "--dense") == 0) {
-            sleep = 0;
+            set.sleep = 0;
+        } else if (strcmp(argv[i], "--integrator") == 0 && i + 1 < argc) {
+            set.integrator = argv[++i];
+        } else if (strcmp(argv[i], "--dt") == 0 && i + 1 < argc) {
+            char *end;
+            set.dt = strtod(argv[++i], &end);
+            if (*end != '\0' || !(set.dt > 0.0))
+                usage();
         } else {
             usage();
         }
@@ -158,8 +181,8 @@ int main(int argc, char **argv)
     for (int pass = 0; pass < passes; pass++)
         for (int k = 0; k < N_RUNS; k++) {
             library *first = (pass + k) % 2 ? &b : &a, *second = first == &a ? &b : &a;
-            keep_best(first, k, pass, time_run(first, k, model, sleep));
-            keep_best(second, k, pass, time_run(second, k, model, sleep));
+            keep_best(first, k, pass, time_run(first, k, &set));
+            keep_best(second, k, pass, time_run(second, k, &set));
         }
     const double ta = total(&a), tb = total(&b);
     printf("A %s: %.4f s\nB %s: %.4f s\nA / B = %.3f (24 runs, fastest of %d passes each)\n",

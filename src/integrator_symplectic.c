@@ -71,9 +71,10 @@ static void kick_drift(const grn_system *sys, double *restrict q, double *restri
     }
 }
 
-int grn__splitting_step(const grn__splitting *s, void *ws, const grn_system *sys,
-                        grn_integrator_stats *stats, double *t, double *q, double *v,
-                        const double *dt)
+GRN_VECTOR_CLONES
+static int splitting_step(const grn__splitting *s, void *ws, const grn_system *sys,
+                          grn_integrator_stats *stats, double *t, double *q, double *v,
+                          const double *dt)
 {
     splitting_ws *w = ws;
     const double h = *dt;
@@ -100,4 +101,14 @@ int grn__splitting_step(const grn__splitting *s, void *ws, const grn_system *sys
     *t += h;
     stats->steps++;
     return GRN_OK;
+}
+
+/* The exported entry of the splitting step; the loops behind it come in
+ * vector clones (GRN_VECTOR_CLONES), which only static functions may have
+ * without exporting their dispatcher. */
+int grn__splitting_step(const grn__splitting *s, void *ws, const grn_system *sys,
+                        grn_integrator_stats *stats, double *t, double *q, double *v,
+                        const double *dt)
+{
+    return splitting_step(s, ws, sys, stats, t, q, v, dt);
 }

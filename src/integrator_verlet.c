@@ -33,6 +33,7 @@ static void kick(size_t b, size_t e, double *restrict v, const double *restrict 
         v[i] += half * a[i];
 }
 
+GRN_VECTOR_CLONES
 static int verlet_step(void *ws, const grn_system *sys, grn_integrator_stats *stats,
                        double *t, double *q, double *v, double *dt)
 {

@@ -21,6 +21,24 @@ int grn__fail(char *buf, int status, const char *fmt, ...)
 #endif
     ;
 
+/*
+ * GRN_VECTOR_CLONES: a hot vector loop compiled for AVX-512 and AVX2 as well
+ * as for the portable baseline, the clone chosen once when the library is
+ * loaded (function multi-versioning: x86-64, glibc, GCC or Clang; the CMake
+ * option GRN_DISPATCH). Every clone performs the same IEEE operations in the
+ * same order (the library is compiled with -ffp-contract=off, so no clone
+ * fuses a multiply and an add), hence the same results on every CPU, only
+ * faster where the vectors are wider.
+ */
+#if defined(GRN_DISPATCH) && defined(__x86_64__) && defined(__GLIBC__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define GRN_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+#endif
+#ifndef GRN_VECTOR_CLONES
+#define GRN_VECTOR_CLONES
+#endif
+
 /** Clear an error buffer. */
 static inline void grn__clear_error(char *buf) { buf[0] = '\0'; }
 

@@ -252,6 +252,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
  * run_forces_hertz(), in two passes per block, forces then accelerations,
  * which the compiler vectorises (a vector square root beats a branch that
  * is seldom taken). */
+GRN_VECTOR_CLONES
 static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, size_t lo,
                                       size_t hi, const double *restrict q, double *restrict a)
 {
