@@ -74,8 +74,9 @@ target_include_directories(granular_objects
 target_link_libraries(granular_objects PRIVATE granular_flags)
 target_compile_definitions(granular_objects PRIVATE GRN_BUILDING_SHARED)
 if(GRN_DISPATCH)
-  target_compile_definitions(granular_objects PRIVATE GRN_DISPATCH)
+  target_compile_definitions(granular_objects PRIVATE GRN_DISPATCH) # vector clones, src/internal.h
 endif()
+
 
 set(GRN_INSTALL_TARGETS)
 function(grn_library_target name type)

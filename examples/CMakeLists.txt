@@ -5,3 +5,7 @@ foreach(src IN LISTS GRN_EXAMPLE_SOURCES)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE granular::granular granular_flags)
 endforeach()
+# bench_chain's floor is compiled with the library's vector clones
+if(GRN_DISPATCH)
+  target_compile_definitions(bench_chain PRIVATE GRN_DISPATCH)
+endif()

@@ -2,7 +2,8 @@
  * bench_chain: dense velocity-Verlet throughput of the library on straight
  * Hertz chains (every grain stepped: sleeping grains are off here, see
  * bench_sleep for them), against a bare hand-written loop of the same physics
- * compiled with the same flags in this program (the "floor").
+ * compiled with the same flags (and the same vector clones) in this program
+ * (the "floor").
  * Prints CSV: n,steps,ns_per_grain_step,floor_ns_per_grain_step
  *
  *   bench_chain [--sizes N,N,...] [--work GRAIN_STEPS]
@@ -38,6 +39,18 @@ static double now(void)
 
 /* ---- the floor: a bare velocity-Verlet loop on absolute positions ---------- */
 
+/* Where the library compiles its hot loops for AVX2 and AVX-512 as well and
+ * picks one when it is loaded (GRN_DISPATCH: x86-64, glibc, GCC or Clang),
+ * the floor is compiled the same way, so that both use the same vectors. */
+#if defined(GRN_DISPATCH) && defined(__x86_64__) && defined(__GLIBC__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define FLOOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+#endif
+#ifndef FLOOR_CLONES
+#define FLOOR_CLONES
+#endif
+
 typedef struct bare_chain {
     size_t n;
     double *x, *v, *a;
@@ -61,6 +74,7 @@ static void bare_forces(bare_chain *c, double k, double im)
     a[n - 1] = f_behind * im;
 }
 
+FLOOR_CLONES
 static double bare_run(size_t n, unsigned long long steps, double k)
 {
     bare_chain c = {n, calloc(n, sizeof(double)), calloc(n, sizeof(double)),

@@ -33,11 +33,24 @@ int grn__fail(char *buf, int status, const char *fmt, ...)
 #if defined(GRN_DISPATCH) && defined(__x86_64__) && defined(__GLIBC__) && defined(__has_attribute)
 #if __has_attribute(target_clones)
 #define GRN_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define GRN_HAVE_VECTOR_CLONES 1
 #endif
 #endif
 #ifndef GRN_VECTOR_CLONES
 #define GRN_VECTOR_CLONES
 #endif
+
+/* Whether the clones in use have 8-wide double vectors (AVX-512): then a
+ * loop that takes a square root for every contact beats one that tests for
+ * open contacts first (kernel.c). */
+static inline int grn__wide_vectors(void)
+{
+#ifdef GRN_HAVE_VECTOR_CLONES
+    return __builtin_cpu_supports("avx512f") != 0;
+#else
+    return 0;
+#endif
+}
 
 /** Clear an error buffer. */
 static inline void grn__clear_error(char *buf) { buf[0] = '\0'; }

@@ -15,7 +15,8 @@
 
 #include "kernel.h"
 
-/* Awake windows of at least this many contacts take the vectorised loop;
+/* Awake windows of at least this many contacts take the vectorised loop
+ * (and so do dense runs when the vectors are 8 wide: grn__wide_vectors());
  * shorter ones the scalar one (a vector loop's set-up outweighs its gain). */
 #define CLOSED_LOOP_MIN 8
 /* Contacts tested together for "all open" by the dense Hertz loop. */
@@ -138,6 +139,7 @@ int grn__kernel_plan(grn_sim *s)
         return GRN_ENOMEM;
     }
     s->n_runs = s->n_general = s->n_zero_dofs = 0;
+    s->wide_vectors = grn__wide_vectors();
     plan_runs(s, written);
     int rc = sort_general_by_law(s);
     for (size_t d = 0; d < s->n_dof; d++)
@@ -248,10 +250,11 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
 }
 
 /* The built-in Hertz law on a uniform run whose contacts are mostly closed
- * (the awake window of a run with sleeping grains): the same arithmetic as
- * run_forces_hertz(), in two passes per block, forces then accelerations,
- * which the compiler vectorises (a vector square root beats a branch that
- * is seldom taken). */
+ * (the awake window of a run with sleeping grains), or on any run when the
+ * vectors are 8 wide: the same arithmetic as run_forces_hertz(), in two
+ * passes per block, forces then accelerations, which the compiler
+ * vectorises (a vector square root beats a branch that is seldom taken, and
+ * 8-wide square roots beat skipping the open contacts). */
 GRN_VECTOR_CLONES
 static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, size_t lo,
                                       size_t hi, const double *restrict q, double *restrict a)
@@ -297,7 +300,7 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
     const grn_force_law *law = &s->laws[r->law];
     double carry;
     if (law->type == grn_force_hertz && r->uniform)
-        carry = s->sleeping && hi - lo >= CLOSED_LOOP_MIN
+        carry = (s->sleeping || s->wide_vectors) && hi - lo >= CLOSED_LOOP_MIN
                     ? run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a)
                     : run_forces_hertz(r, law->params[0], lo, hi, q, a);
     else
