@@ -77,7 +77,6 @@ if(GRN_DISPATCH)
   target_compile_definitions(granular_objects PRIVATE GRN_DISPATCH) # vector clones, src/internal.h
 endif()
 
-
 set(GRN_INSTALL_TARGETS)
 function(grn_library_target name type)
   add_library(${name} ${type} $<TARGET_OBJECTS:granular_objects>)
