@@ -121,13 +121,14 @@ int main(int argc, char **argv)
             double w;
             sweep(&variants[v], pass_res, &w);
             const double c = cpu_of(pass_res);
-            if (p == 0) {
+            if (p == 0) { /* every pass computes the same results */
                 memcpy(res[v], pass_res, sizeof pass_res);
                 cpu_s[v] = c;
                 wall_s[v] = w;
+            } else {
+                cpu_s[v] = fmin(cpu_s[v], c);
+                wall_s[v] = fmin(wall_s[v], w);
             }
-            cpu_s[v] = fmin(cpu_s[v], c);
-            wall_s[v] = fmin(wall_s[v], w);
         }
     if (csv)
         printf("variant,dt_s,threads,cpu_s,wall_s,max_dgamma_T,max_dgamma_R\n");

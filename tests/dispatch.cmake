@@ -3,8 +3,10 @@
 # built twice, against the library and against a copy of it compiled without
 # the clones, and test dispatch_same_state compares the two outputs (the exact
 # state of the Y after stepping it with every integrator that has clones,
-# in both models, dense and sleeping). On a CPU without AVX2 both run the
-# baseline loops and the test shows nothing; CI machines have AVX-512.
+# in both models, dense and sleeping; with AVX-512 dense runs take the
+# two-pass Hertz loop where the baseline takes the grouped one, so that pair
+# is compared too). On a CPU without AVX2 both run the baseline loops and the
+# test shows nothing; CI machines have AVX-512.
 # Not in the coverage build (the second copy of the library would count
 # its lines twice).
 if(NOT GRN_DISPATCH OR GRN_COVERAGE)
