@@ -52,6 +52,14 @@ static inline int grn__wide_vectors(void)
 #endif
 }
 
+/* GRN_NOINLINE: keep a hot loop a function of its own, so that its code does
+ * not depend on what the compiler inlines around it. */
+#if defined(__GNUC__) || defined(__clang__)
+#define GRN_NOINLINE __attribute__((noinline))
+#else
+#define GRN_NOINLINE
+#endif
+
 /** Clear an error buffer. */
 static inline void grn__clear_error(char *buf) { buf[0] = '\0'; }
 

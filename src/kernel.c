@@ -338,7 +338,11 @@ static void planar_hertz_force(double k, double z0, double sx, double sy, double
 
 /* The built-in Hertz law on a planar run, contacts lo .. hi-1 in one pass
  * (grains lo .. hi-1 are written; f receives the force of contact hi-1).
- * Each grain is pushed by the contact behind it and back by the one ahead. */
+ * Each grain is pushed by the contact behind it and back by the one ahead.
+ * Not inlined: inlined into the kernel, its code changed with what else was
+ * inlined there (18 % of a planar sweep when the axial two-pass loop became
+ * a function of its own). */
+GRN_NOINLINE
 static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size_t lo, size_t hi,
                              const double *restrict q, double *restrict a, double f[2])
 {
