@@ -181,10 +181,12 @@ static inline double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
     return run_z0(s, r, k) + position_now(s, d) - position_now(s, d + 1);
 }
 
-/* Magnitude of the vector x[d .. d+stride-1]. */
+/* Magnitude of the vector x[d .. d+stride-1] (for the wake margins, which
+ * carry safety factors: a plain square root, no hypot(), whose guard
+ * against overflow speeds and accelerations never need). */
 static double grain_norm(const grn__run *r, const double *x, size_t d)
 {
-    return r->stride == 1 ? fabs(x[d]) : hypot(x[d], x[d + 1]);
+    return r->stride == 1 ? fabs(x[d]) : sqrt(x[d] * x[d] + x[d + 1] * x[d + 1]);
 }
 
 /* Acceleration magnitude of grain k of run r: from the last force evaluation
