@@ -362,6 +362,52 @@ static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size
     }
 }
 
+/* planar_run_hertz() where the vectors are 8 wide (grn__wide_vectors()):
+ * the same arithmetic per contact, in two passes per block, forces then
+ * accelerations, with every contact's square roots and divisions taken and
+ * the open contacts' forces set to zero afterwards, so that the compiler
+ * vectorises the first pass. The rest separations come from the contact
+ * arrays, which for a uniform run hold the run's own values. */
+GRN_VECTOR_CLONES
+static void planar_run_hertz_wide(const grn_sim *s, const grn__run *r, double k, size_t lo,
+                                  size_t hi, const double *restrict q, double *restrict a,
+                                  double f[2])
+{
+    const double *restrict qr = q + r->d0;
+    double *restrict ar = a + r->d0;
+    const double *restrict imr = s->im + r->d0;
+    const double *restrict nr = s->normal + 2 * r->c0, *restrict Lr = s->rest_len + r->c0;
+    const double *restrict z0r = s->z0 + r->c0;
+    double fx[GRN_BLOCK + 1], fy[GRN_BLOCK + 1];
+    fx[0] = fy[0] = 0.0;
+    for (size_t b = lo; b < hi; b += GRN_BLOCK) {
+        const size_t nb = min_size(GRN_BLOCK, hi - b);
+        const double *restrict qb = qr + 2 * b;
+        for (size_t m = 0; m < nb; m++) {
+            const size_t c = b + m;
+            const double L = Lr[c], sx = L * nr[2 * c], sy = L * nr[2 * c + 1];
+            const double ux = qb[2 * m + 2] - qb[2 * m], uy = qb[2 * m + 3] - qb[2 * m + 1];
+            const double num = grn__stretch_numerator(sx, sy, ux, uy);
+            const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
+            const double z = z0r[c] - num / (D + L);
+            const double zp = z > 0.0 ? z : 0.0;
+            const double F = k * zp * sqrt(zp);
+            fx[m + 1] = z > 0.0 ? F * (dx / D) : 0.0;
+            fy[m + 1] = z > 0.0 ? F * (dy / D) : 0.0;
+        }
+        double *restrict ab = ar + 2 * b;
+        const double *restrict imb = imr + 2 * b;
+        for (size_t m = 0; m < nb; m++) {
+            ab[2 * m] = (fx[m] - fx[m + 1]) * imb[2 * m];
+            ab[2 * m + 1] = (fy[m] - fy[m + 1]) * imb[2 * m + 1];
+        }
+        fx[0] = fx[nb];
+        fy[0] = fy[nb];
+    }
+    f[0] = fx[0];
+    f[1] = fy[0];
+}
+
 /* Any law on a planar run: blocks of overlaps and normals -> one law call ->
  * accelerations, for contacts lo .. hi-1 (as planar_run_hertz()). */
 static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
@@ -414,7 +460,9 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
     }
     const grn_force_law *law = &s->laws[r->law];
     double f[2] = {0.0, 0.0};
-    if (law->type == grn_force_hertz)
+    if (law->type == grn_force_hertz && s->wide_vectors && hi - lo >= CLOSED_LOOP_MIN)
+        planar_run_hertz_wide(s, r, law->params[0], lo, hi, q, a, f);
+    else if (law->type == grn_force_hertz)
         planar_run_hertz(s, r, law->params[0], lo, hi, q, a, f);
     else
         planar_run_batched(s, r, lo, hi, q, a, f);
