@@ -16,7 +16,8 @@
 #include "kernel.h"
 
 /* Awake windows of at least this many contacts take the vectorised loop
- * (and so do dense runs when the vectors are 8 wide: grn__wide_vectors());
+ * (and so do dense runs and planar runs when the vectors are 8 wide:
+ * grn__wide_vectors());
  * shorter ones the scalar one (a vector loop's set-up outweighs its gain). */
 #define CLOSED_LOOP_MIN 8
 /* Contacts tested together for "all open" by the dense Hertz loop. */
@@ -320,6 +321,21 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
  * z0 - (2 s.u + u.u) / (|s + u| + L) has no round-off at rest, and a contact
  * touching at rest is open exactly when 2 s.u + u.u >= 0 (no square root).
  */
+/* The force of a planar contact from its stretch numerator num, without a
+ * branch (zero when the contact is open): the arithmetic both planar Hertz
+ * loops share, so that they agree bit for bit. */
+static inline void planar_hertz_contact(double k, double z0, double sx, double sy, double L,
+                                        double ux, double uy, double num, double *fx,
+                                        double *fy)
+{
+    const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
+    const double z = z0 - num / (D + L);
+    const double zp = z > 0.0 ? z : 0.0;
+    const double F = k * zp * sqrt(zp);
+    *fx = z > 0.0 ? F * (dx / D) : 0.0;
+    *fy = z > 0.0 ? F * (dy / D) : 0.0;
+}
+
 static void planar_hertz_force(double k, double z0, double sx, double sy, double L, double ux,
                                double uy, double f[2])
 {
@@ -327,13 +343,7 @@ static void planar_hertz_force(double k, double z0, double sx, double sy, double
     f[0] = f[1] = 0.0;
     if (z0 == 0.0 && num >= 0.0)
         return;
-    const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
-    const double z = z0 - num / (D + L);
-    if (!(z > 0.0))
-        return;
-    const double F = k * z * sqrt(z);
-    f[0] = F * (dx / D);
-    f[1] = F * (dy / D);
+    planar_hertz_contact(k, z0, sx, sy, L, ux, uy, num, &f[0], &f[1]);
 }
 
 /* The built-in Hertz law on a planar run, contacts lo .. hi-1 in one pass
@@ -387,13 +397,8 @@ static void planar_run_hertz_wide(const grn_sim *s, const grn__run *r, double k,
             const size_t c = b + m;
             const double L = Lr[c], sx = L * nr[2 * c], sy = L * nr[2 * c + 1];
             const double ux = qb[2 * m + 2] - qb[2 * m], uy = qb[2 * m + 3] - qb[2 * m + 1];
-            const double num = grn__stretch_numerator(sx, sy, ux, uy);
-            const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
-            const double z = z0r[c] - num / (D + L);
-            const double zp = z > 0.0 ? z : 0.0;
-            const double F = k * zp * sqrt(zp);
-            fx[m + 1] = z > 0.0 ? F * (dx / D) : 0.0;
-            fy[m + 1] = z > 0.0 ? F * (dy / D) : 0.0;
+            planar_hertz_contact(k, z0r[c], sx, sy, L, ux, uy,
+                                 grn__stretch_numerator(sx, sy, ux, uy), &fx[m + 1], &fy[m + 1]);
         }
         double *restrict ab = ar + 2 * b;
         const double *restrict imb = imr + 2 * b;

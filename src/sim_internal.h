@@ -110,7 +110,7 @@ struct grn_sim {
     size_t n_laws;
 
     /* force kernel plan */
-    int wide_vectors; /* grn__wide_vectors(): dense runs take the two-pass loop */
+    int wide_vectors; /* grn__wide_vectors(): dense and planar runs take two-pass loops */
     grn__run *runs;
     size_t n_runs;
     size_t *general;  /* contacts outside runs, sorted by law */
