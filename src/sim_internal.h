@@ -64,10 +64,11 @@ static inline size_t grn__run_intervals(const grn__run *r, size_t iv[4])
 }
 
 /* A window edge (sleep.c): the contact k0 of run `run` that joins an awake
- * interval to the sleeping grain `grain` beyond it, looked at in direction
- * dir (+1: the interval lies at k0 + 1 and beyond, -1: at k0 and before). */
+ * interval to the sleeping grain beyond it, looked at in direction dir (+1:
+ * the interval lies at k0 + 1 and beyond, the sleeping grain is k0; -1: the
+ * interval lies at k0 and before, the sleeping grain is k0 + 1). */
 typedef struct grn__edge {
-    size_t run, k0, grain;
+    size_t run, k0;
     int dir;
 } grn__edge;
 

@@ -466,9 +466,9 @@ static void build_edges(grn_sim *s)
         for (size_t k = 0; k < n_iv; k++) {
             const size_t a = iv[2 * k], b = iv[2 * k + 1];
             if (a > 0)
-                s->edges[n++] = (grn__edge){r, a - 1, a - 1, +1};
+                s->edges[n++] = (grn__edge){r, a - 1, +1};
             if (b < run->count)
-                s->edges[n++] = (grn__edge){r, b, b + 1, -1};
+                s->edges[n++] = (grn__edge){r, b, -1};
         }
     }
     s->n_edges = n;
@@ -483,7 +483,7 @@ static int wake_one(grn_sim *s, double h)
         const grn__edge *e = &s->edges[k];
         grn__run *r = &s->runs[e->run];
         if (reach_may_close(s, r, e->k0, e->dir, h, 1.0)) {
-            wake_behind(s, r, e->k0, e->grain);
+            wake_behind(s, r, e->k0, e->dir > 0 ? e->k0 : e->k0 + 1);
             return 1;
         }
     }
