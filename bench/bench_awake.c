@@ -32,9 +32,21 @@
  * dofs, in one contiguous window, with the library's per-step costs: for
  * each run, right after it, a compressed chain of that many grains, all
  * awake, for as many steps.
+ * After them, the dense cost of the 60 degree runs with subnormal results
+ * flushed to zero (x86 only, MXCSR FTZ and DAZ, set for that timing alone):
+ * ahead of a wave the displacements decay faster than exponentially through
+ * the subnormal range, and arithmetic on subnormals is slow; the ratio is
+ * the part of the dense time spent there (sleeping grains never step those
+ * grains): the ratio is how much slower dense stepping is for it. The flush
+ * changes only forces below about 1e-300 N.
+ *
+ * --scaling instead prices the goal on longer chains: the 60 degree "+" and
+ * "-" runs with N = 50, 100, 200, 400 grains per chain (the protocol's t_end
+ * grows with N), dense and with sleeping grains.
+ *
  * A benchmark, not a test.
  *
- *   bench_awake [--csv]
+ *   bench_awake [--csv] [--scaling]
  */
 #define _POSIX_C_SOURCE 199309L
 #include <float.h>
@@ -45,6 +57,12 @@
 #include <time.h>
 
 #include <granular/granular.h>
+
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define HAVE_MXCSR 1
+#define MXCSR_FTZ_DAZ 0x8040u /* flush subnormal results, read subnormal inputs as zero */
+#endif
 
 #define N_ANGLES 12
 #define DT 1e-9
@@ -207,13 +225,111 @@ static double chain_cost(size_t n, double squeeze, int sleep)
     return 1e9 * best / ((double)COST_STEPS * (double)n);
 }
 
+
+/* The paper's Y at alpha degrees with n grains per chain. */
+static grn_network *build_y(double alpha, size_t n, grn_yjunction_layout *y)
+{
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = alpha;
+    yo.n_main = yo.n_branch = n;
+    grn_network *net = NULL;
+    int rc = grn_yjunction_build(&net, &yo, y);
+    if (rc != GRN_OK)
+        die("building the Y", rc);
+    return net;
+}
+
+#define FLUSH_PASSES 3
+
+/* Dense CPU time of the 60 degree "+" and "-" runs, as computed and with
+ * subnormal results flushed (best of FLUSH_PASSES, alternating); 0 when the
+ * machine has no MXCSR. */
+static void dense_flushed(double *plain_s, double *flushed_s)
+{
+    *plain_s = *flushed_s = 0.0;
+#ifdef HAVE_MXCSR
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = build_y(60.0, 50, &y);
+    const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
+    const unsigned csr = _mm_getcsr();
+    double best[2] = {INFINITY, INFINITY};
+    for (int pass = 0; pass < FLUSH_PASSES; pass++)
+        for (int flush = 0; flush < 2; flush++) {
+            const int f = pass % 2 ? 1 - flush : flush; /* each goes first in turn */
+            _mm_setcsr(f ? csr | MXCSR_FTZ_DAZ : csr);
+            double t = 0.0;
+            for (int k = 0; k < 2; k++)
+                t += measure(net, &y, scenes[k], 0).cpu_s;
+            _mm_setcsr(csr);
+            best[f] = t < best[f] ? t : best[f];
+        }
+    grn_network_destroy(net);
+    *plain_s = best[0];
+    *flushed_s = best[1];
+#endif
+}
+
+#define N_SCALING 4
+
+/* Dofs of the axial model: one per grain on an axis, two in the plane. */
+static size_t axial_dofs(const grn_network *net)
+{
+    size_t ng, n = 0;
+    grn_network_grain_count(net, &ng);
+    for (size_t g = 0; g < ng; g++) {
+        double axis[2];
+        grn_network_grain(net, g, NULL, NULL, NULL, axis);
+        n += axis[0] == 0.0 && axis[1] == 0.0 ? 2 : 1;
+    }
+    return n;
+}
+
+/* --scaling: the 60 degree runs on longer chains, dense and sleeping. */
+static int scaling(int csv)
+{
+    static const size_t ns[N_SCALING] = {50, 100, 200, 400};
+    const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
+    if (csv)
+        printf("n,direction,dofs,steps,cpu_dense_s,cpu_sleeping_s,speedup\n");
+    else
+        printf("%5s %9s %5s %9s %10s %10s %8s\n", "N", "direction", "dofs", "steps",
+               "dense (s)", "sleep (s)", "speed-up");
+    for (int i = 0; i < N_SCALING; i++) {
+        grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+        grn_network *net = build_y(60.0, ns[i], &y);
+        const size_t dofs = axial_dofs(net);
+        for (int k = 0; k < 2; k++) {
+            grn_scene_result dense = measure(net, &y, scenes[k], 0);
+            grn_scene_result sleepy = measure(net, &y, scenes[k], 1);
+            const char *dir = grn_yjunction_scene_name(scenes[k]);
+            const double up = dense.cpu_s / sleepy.cpu_s;
+            if (csv)
+                printf("%zu,%s,%zu,%llu,%.4f,%.4f,%.3f\n", ns[i], dir, dofs,
+                       (unsigned long long)sleepy.steps, dense.cpu_s, sleepy.cpu_s, up);
+            else
+                printf("%5zu %9s %5zu %9llu %10.4f %10.4f %8.2f\n", ns[i], dir, dofs,
+                       (unsigned long long)sleepy.steps, dense.cpu_s, sleepy.cpu_s, up);
+        }
+        grn_network_destroy(net);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    int csv = argc > 1 && strcmp(argv[1], "--csv") == 0;
-    if (argc > 1 && !csv) {
-        fprintf(stderr, "usage: bench_awake [--csv]\n");
-        return 2;
+    int csv = 0, scale = 0;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--csv") == 0) {
+            csv = 1;
+        } else if (strcmp(argv[i], "--scaling") == 0) {
+            scale = 1;
+        } else {
+            fprintf(stderr, "usage: bench_awake [--csv] [--scaling]\n");
+            return 2;
+        }
     }
+    if (scale)
+        return scaling(csv);
     if (csv)
         printf("alpha_deg,direction,dofs,awake,closed,bound,cpu_dense_s,cpu_sleeping_s,speedup\n");
     else
@@ -222,13 +338,9 @@ int main(int argc, char **argv)
     double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
     double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0, packed_s = 0.0, steps = 0.0;
     for (int a = 0; a < N_ANGLES; a++) {
-        grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
-        yo.alpha_deg = 30.0 + 5.0 * a;
+        const double alpha = 30.0 + 5.0 * a;
         grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-        grn_network *net = NULL;
-        int rc = grn_yjunction_build(&net, &yo, &y);
-        if (rc != GRN_OK)
-            die("building the Y", rc);
+        grn_network *net = build_y(alpha, 50, &y);
         const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
         for (int k = 0; k < 2; k++) {
             grn_scene_result dense = measure(net, &y, scenes[k], 0);
@@ -237,10 +349,10 @@ int main(int argc, char **argv)
             const char *dir = grn_yjunction_scene_name(scenes[k]);
             const double bound = (double)c.dofs / c.closed, up = dense.cpu_s / sleepy.cpu_s;
             if (csv)
-                printf("%g,%s,%zu,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", yo.alpha_deg, dir, c.dofs,
+                printf("%g,%s,%zu,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", alpha, dir, c.dofs,
                        c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
             else
-                printf("%5g %9s %5zu %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", yo.alpha_deg, dir,
+                printf("%5g %9s %5zu %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", alpha, dir,
                        c.dofs, c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
             sum_dofs += (double)c.dofs;
             sum_closed += c.closed;
@@ -306,5 +418,15 @@ int main(int argc, char **argv)
                "that many grains, the library's per-step costs included): %.4f s, bound %.2f on "
                "the speed-up\n",
                packed_s, cpu_dense / packed_s);
+    double plain_s, flushed_s;
+    dense_flushed(&plain_s, &flushed_s);
+    if (flushed_s > 0.0 && csv)
+        printf("# dense 60 degree runs: %.4f s, subnormals flushed %.4f s, ratio %.2f\n", plain_s,
+               flushed_s, plain_s / flushed_s);
+    else if (flushed_s > 0.0)
+        printf("dense 60 degree runs: %.4f s as computed, %.4f s with subnormal results flushed "
+               "to zero (MXCSR FTZ+DAZ): subnormal arithmetic ahead of the waves makes dense "
+               "stepping %.2fx slower\n",
+               plain_s, flushed_s, plain_s / flushed_s);
     return 0;
 }

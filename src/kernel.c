@@ -9,6 +9,16 @@
  * computed as (2 s.du + du.du) / (|s + du| + |s|) so that no round-off
  * appears at rest. Contacts go to their law in blocks of GRN_BLOCK; the
  * built-in Hertz law is evaluated inline.
+ *
+ * An overlap up to z_open = eps^2 (r_i + r_j) (eps the double precision,
+ * 1.2e-34 m for the paper's grains) counts as open: its law sees 0. Such
+ * overlaps occur only in the far precursor of a wave, whose amplitude falls
+ * faster than exponentially through them into the subnormal numbers, and
+ * arithmetic on subnormals is slow (dense stepping of the paper's Y took
+ * 1.4x as long with it: bench/bench_awake). Their Hertz force, below
+ * 6e-41 N for the paper's grains, is below eps^3 of any wave whose overlap
+ * exceeds 1e-12 d, so dropping it changes nothing at double precision. The
+ * contact energies (sim.c) keep the law's exact value.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +34,9 @@
 #define HERTZ_GROUP 8
 
 static size_t min_size(size_t a, size_t b) { return a < b ? a : b; }
+
+/* The overlap z a law sees: 0 up to z_open = zf (file comment). */
+static inline double open_below(double z, double zf) { return z > zf ? z : 0.0; }
 
 /* ---- plan --------------------------------------------------------------- */
 
@@ -55,6 +68,9 @@ static void finish_run(const grn_sim *s, grn__run *r)
 {
     r->z0 = s->z0[r->c0];
     r->im = s->im[r->d0];
+    r->z_open = s->z_open[r->c0];
+    for (size_t k = 1; k < r->count; k++)
+        r->z_open = s->z_open[r->c0 + k] < r->z_open ? s->z_open[r->c0 + k] : r->z_open;
     r->uniform = 1;
     for (size_t k = 0; k < r->count && r->uniform; k++)
         r->uniform = s->z0[r->c0 + k] == r->z0 &&
@@ -156,14 +172,15 @@ static void run_block_overlaps(const grn_sim *s, const grn__run *r, size_t b, si
                                const double *restrict q, double *restrict z)
 {
     const double *restrict qb = q + r->d0 + b;
+    const double zf = r->z_open;
     if (r->uniform) {
         const double z0 = r->z0;
         for (size_t k = 0; k < nb; k++)
-            z[k] = z0 + qb[k] - qb[k + 1];
+            z[k] = open_below(z0 + qb[k] - qb[k + 1], zf);
     } else {
         const double *restrict z0 = s->z0 + r->c0 + b;
         for (size_t k = 0; k < nb; k++)
-            z[k] = z0[k] + qb[k] - qb[k + 1];
+            z[k] = open_below(z0[k] + qb[k] - qb[k + 1], zf);
     }
 }
 
@@ -215,7 +232,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
 {
     const double *restrict qr = q + r->d0;
     double *restrict ar = a + r->d0;
-    const double z0 = r->z0, im = r->im;
+    const double z0 = r->z0, im = r->im, zf = r->z_open;
     double f_behind = 0.0;
     size_t m = lo;
     /* groups of HERTZ_GROUP contacts: one test per group for "all open",
@@ -225,7 +242,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
         int any = 0;
         for (size_t j = 0; j < HERTZ_GROUP; j++) {
             z[j] = z0 + qr[m + j] - qr[m + j + 1];
-            any |= z[j] > 0.0;
+            any |= z[j] > zf;
         }
         if (!any) {
             ar[m] = f_behind * im;
@@ -235,7 +252,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
             continue;
         }
         for (size_t j = 0; j < HERTZ_GROUP; j++) {
-            const double zp = z[j] > 0.0 ? z[j] : 0.0;
+            const double zp = open_below(z[j], zf);
             const double f = k * zp * sqrt(zp);
             ar[m + j] = (f_behind - f) * im;
             f_behind = f;
@@ -243,7 +260,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
     }
     for (; m < hi; m++) {
         const double z = z0 + qr[m] - qr[m + 1];
-        const double f = z > 0.0 ? k * z * sqrt(z) : 0.0;
+        const double f = z > zf ? k * z * sqrt(z) : 0.0;
         ar[m] = (f_behind - f) * im;
         f_behind = f;
     }
@@ -263,14 +280,14 @@ static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, s
     const double *restrict qr = q + r->d0;
     double *restrict ar = a + r->d0;
     double *restrict f = s->fbuf;
-    const double z0 = r->z0, im = r->im;
+    const double z0 = r->z0, im = r->im, zf = r->z_open;
     double carry = 0.0;
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
         const size_t nb = min_size(GRN_BLOCK, hi - b);
         const double *restrict qb = qr + b;
         for (size_t m = 0; m < nb; m++) {
             const double z = z0 + qb[m] - qb[m + 1];
-            const double zp = z > 0.0 ? z : 0.0;
+            const double zp = open_below(z, zf);
             f[m + 1] = k * zp * sqrt(zp);
         }
         f[0] = carry;
@@ -324,26 +341,26 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
 /* The force of a planar contact from its stretch numerator num, without a
  * branch (zero when the contact is open): the arithmetic both planar Hertz
  * loops share, so that they agree bit for bit. */
-static inline void planar_hertz_contact(double k, double z0, double sx, double sy, double L,
-                                        double ux, double uy, double num, double *fx,
+static inline void planar_hertz_contact(double k, double z0, double zf, double sx, double sy,
+                                        double L, double ux, double uy, double num, double *fx,
                                         double *fy)
 {
     const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
     const double z = z0 - num / (D + L);
-    const double zp = z > 0.0 ? z : 0.0;
+    const double zp = open_below(z, zf);
     const double F = k * zp * sqrt(zp);
-    *fx = z > 0.0 ? F * (dx / D) : 0.0;
-    *fy = z > 0.0 ? F * (dy / D) : 0.0;
+    *fx = z > zf ? F * (dx / D) : 0.0;
+    *fy = z > zf ? F * (dy / D) : 0.0;
 }
 
-static void planar_hertz_force(double k, double z0, double sx, double sy, double L, double ux,
-                               double uy, double f[2])
+static void planar_hertz_force(double k, double z0, double zf, double sx, double sy, double L,
+                               double ux, double uy, double f[2])
 {
     const double num = grn__stretch_numerator(sx, sy, ux, uy);
     f[0] = f[1] = 0.0;
     if (z0 == 0.0 && num >= 0.0)
         return;
-    planar_hertz_contact(k, z0, sx, sy, L, ux, uy, num, &f[0], &f[1]);
+    planar_hertz_contact(k, z0, zf, sx, sy, L, ux, uy, num, &f[0], &f[1]);
 }
 
 /* The built-in Hertz law on a planar run, contacts lo .. hi-1 in one pass
@@ -364,7 +381,8 @@ static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size
         double sx, sy, L;
         grn__planar_rest(s, r, m, &sx, &sy, &L);
         const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
-        planar_hertz_force(k, r->uniform ? r->z0 : s->z0[r->c0 + m], sx, sy, L, ux, uy, f);
+        planar_hertz_force(k, r->uniform ? r->z0 : s->z0[r->c0 + m], r->z_open, sx, sy, L, ux,
+                           uy, f);
         ar[2 * m] = (behind[0] - f[0]) * imr[2 * m];
         ar[2 * m + 1] = (behind[1] - f[1]) * imr[2 * m + 1];
         behind[0] = f[0];
@@ -397,7 +415,7 @@ static void planar_run_hertz_wide(const grn_sim *s, const grn__run *r, double k,
             const size_t c = b + m;
             const double L = Lr[c], sx = L * nr[2 * c], sy = L * nr[2 * c + 1];
             const double ux = qb[2 * m + 2] - qb[2 * m], uy = qb[2 * m + 3] - qb[2 * m + 1];
-            planar_hertz_contact(k, z0r[c], sx, sy, L, ux, uy,
+            planar_hertz_contact(k, z0r[c], r->z_open, sx, sy, L, ux, uy,
                                  grn__stretch_numerator(sx, sy, ux, uy), &fx[m + 1], &fy[m + 1]);
         }
         double *restrict ab = ar + 2 * b;
@@ -434,7 +452,8 @@ static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t 
             const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
             s->nbuf[2 * k] = dx / D;
             s->nbuf[2 * k + 1] = dy / D;
-            s->zbuf[k] = s->z0[r->c0 + m] - grn__stretch_numerator(sx, sy, ux, uy) / (D + L);
+            s->zbuf[k] = open_below(
+                s->z0[r->c0 + m] - grn__stretch_numerator(sx, sy, ux, uy) / (D + L), r->z_open);
         }
         law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
         for (size_t k = 0; k < nb; k++) {
@@ -541,13 +560,13 @@ static void axial_block(grn_sim *s, const size_t *list, size_t nb, const grn_for
         const double k = law->params[0];
         for (size_t m = 0; m < nb; m++) {
             const double z = axial_overlap(s, list[m], q);
-            if (z > 0.0)
+            if (z > s->z_open[list[m]])
                 axial_scatter(s, list[m], k * z * sqrt(z), a);
         }
         return;
     }
     for (size_t k = 0; k < nb; k++)
-        s->zbuf[k] = axial_overlap(s, list[k], q);
+        s->zbuf[k] = open_below(axial_overlap(s, list[k], q), s->z_open[list[k]]);
     law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
     for (size_t k = 0; k < nb; k++)
         if (s->fbuf[k] != 0.0)
@@ -576,7 +595,7 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
         const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
         s->nbuf[2 * m] = dx / D;
         s->nbuf[2 * m + 1] = dy / D;
-        s->zbuf[m] = s->z0[c] - num / (D + L);
+        s->zbuf[m] = open_below(s->z0[c] - num / (D + L), s->z_open[c]);
         closed[m++] = c;
     }
     if (m == 0)

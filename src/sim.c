@@ -74,13 +74,14 @@ static int alloc_arrays(grn_sim *s, size_t ng, size_t nc)
     s->cj = malloc(c1 * sizeof(size_t));
     s->claw = malloc(c1 * sizeof(size_t));
     s->z0 = malloc(c1 * sizeof(double));
+    s->z_open = malloc(c1 * sizeof(double));
     s->normal = malloc(2 * c1 * sizeof(double));
     s->rest_len = malloc(c1 * sizeof(double));
     s->gdof = malloc(4 * c1 * sizeof(size_t));
     s->gcoef = malloc(4 * c1 * sizeof(double));
     s->laws = malloc(c1 * sizeof(grn_force_law));
     return s->mass && s->radius && s->ref && s->axis && s->dof0 && s->ndof &&
-                   s->junction_flag && s->ci && s->cj && s->claw && s->z0 && s->normal &&
+                   s->junction_flag && s->ci && s->cj && s->claw && s->z0 && s->z_open && s->normal &&
                    s->rest_len && s->gdof && s->gcoef && s->laws
                ? GRN_OK
                : GRN_ENOMEM;
@@ -190,6 +191,7 @@ static int setup_contacts(grn_sim *s, const grn_network *net)
         double scale = rsum + fabs(s->ref[2 * i]) + fabs(s->ref[2 * i + 1]) +
                        fabs(s->ref[2 * j]) + fabs(s->ref[2 * j + 1]);
         s->z0[c] = fabs(z0) <= REST_OVERLAP_ULPS * DBL_EPSILON * scale ? 0.0 : z0;
+        s->z_open[c] = DBL_EPSILON * DBL_EPSILON * rsum;
         s->rest_len[c] = L;
         s->normal[2 * c] = dx / L;
         s->normal[2 * c + 1] = dy / L;
@@ -373,7 +375,7 @@ void grn_sim_destroy(grn_sim *s)
         free(s->region_grains[r]);
     void *arrays[] = {s->mass, s->radius, s->ref, s->axis, s->dof0, s->ndof,
                       s->junction_flag, s->q, s->v, s->im, s->ci, s->cj, s->claw, s->z0,
-                      s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->runs,
+                      s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->runs,
                       s->general, s->zero_dofs, s->region_n, s->region_grains,
                       s->chain_first, s->chain_n, s->chain_axis, s->junctions, s->ws,
                       s->t_sleep, s->asleep, s->flyers, s->ranges, s->edges};

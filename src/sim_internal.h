@@ -32,7 +32,7 @@ typedef struct grn__run {
      * its lo > hi. grn__run_intervals() merges them. */
     size_t lo, hi, pin_lo, pin_hi;
     size_t hub_pin_lo, hub_pin_hi; /* the pins, kept while the hub sleeps */
-    double z_rest; /* overlaps up to this count as open for sleeping (sleep.c) */
+    double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
 } grn__run;
 
 /* The awake grains of a run as at most two disjoint intervals [iv[2k],
@@ -103,6 +103,7 @@ struct grn_sim {
     size_t n_contacts;
     size_t *ci, *cj, *claw;
     double *z0;       /* rest overlap (snapped to 0 when below round-off) */
+    double *z_open;   /* overlaps up to eps^2 (r_i + r_j) count as open (kernel.c) */
     double *normal;   /* unit normal i -> j at rest, 2 per contact */
     double *rest_len; /* |x_j - x_i| at rest */
     size_t *gdof;     /* axial: 4 dof indices per contact */

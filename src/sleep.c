@@ -19,12 +19,8 @@
  * as a late wake (none are expected: the tests check it). Falling asleep is
  * looked at every SETTLE_EVERY steps: sleeping late costs only time.
  *
- * An overlap below z_rest = eps^2 (r_i + r_j) (eps the double precision,
- * 1.2e-34 m for the paper's grains) counts as open. Such overlaps occur only
- * in the far precursor of a Hertz wave, whose amplitude falls faster than
- * exponentially; their force, k z^{3/2}, is below eps^3 of any wave whose
- * overlap exceeds 1e-12 d, so ignoring it changes nothing at double
- * precision, and the precursor's tail sleeps.
+ * An overlap up to z_open = eps^2 (r_i + r_j) counts as open, here as in the
+ * force kernel (kernel.c), so the far precursor of a wave sleeps.
  *
  * The hub (the grains outside runs, such as a junction, the pinned grains
  * next to them and the general contacts between them) sleeps as a whole:
@@ -38,7 +34,6 @@
  * its densely stepped twin only by the rounding of q + v t against the sum of
  * the per-step drifts.
  */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,22 +107,8 @@ static int setup_pins(grn_sim *s)
     return GRN_OK;
 }
 
-/* The overlap below which a run's contacts count as open (file comment). */
-static void setup_rest_overlap(grn_sim *s, grn__run *r)
-{
-    double rsum = INFINITY;
-    for (size_t k = 0; k < r->count; k++) {
-        size_t c = r->c0 + k;
-        double x = s->radius[s->ci[c]] + s->radius[s->cj[c]];
-        rsum = x < rsum ? x : rsum;
-    }
-    r->z_rest = DBL_EPSILON * DBL_EPSILON * rsum;
-}
-
 int grn__sleep_setup(grn_sim *s)
 {
-    for (size_t r = 0; r < s->n_runs; r++)
-        setup_rest_overlap(s, &s->runs[r]);
     s->t_sleep = calloc(s->n_dof, sizeof(double));
     s->asleep = calloc(s->n_dof, 1);
     /* at most two intervals per run (grn__run_intervals()), two edges each */
@@ -227,7 +208,7 @@ static int approaching(const grn_sim *s, const grn__run *r, size_t k)
  * margin (1 to wake, SLEEP_HYSTERESIS to fall asleep). */
 static int may_close(const grn_sim *s, const grn__run *r, size_t k, double h, double factor)
 {
-    return run_overlap(s, r, k) + factor * wake_margin(s, r, k, h) > r->z_rest;
+    return run_overlap(s, r, k) + factor * wake_margin(s, r, k, h) > r->z_open;
 }
 
 /* Whether any of the `reach` contacts from contact k0 in direction dir may
@@ -347,7 +328,7 @@ static int general_contacts_open(const grn_sim *s)
         const size_t c = s->general[g];
         double z;
         grn__kernel_overlaps(s, c, 1, &z);
-        if (z > DBL_EPSILON * DBL_EPSILON * (s->radius[s->ci[c]] + s->radius[s->cj[c]]))
+        if (z > s->z_open[c])
             return 0;
     }
     return 1;
@@ -360,7 +341,7 @@ static int pins_apart(const grn_sim *s, const grn__run *r)
     if (r->pin_lo > r->pin_hi)
         return 1;
     for (size_t k = r->pin_lo; k < r->pin_hi; k++)
-        if (run_overlap(s, r, k) > r->z_rest)
+        if (run_overlap(s, r, k) > r->z_open)
             return 0;
     if (r->pin_lo > 0 && may_close(s, r, r->pin_lo - 1, s->dt, SLEEP_HYSTERESIS))
         return 0;
@@ -449,7 +430,7 @@ static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
  * closed means the previous step missed it: counted as a late wake. */
 static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
 {
-    if (run_overlap(s, r, k) > r->z_rest)
+    if (run_overlap(s, r, k) > r->z_open)
         s->late_wakes++;
     wake_into_window(s, r, grain);
 }

@@ -426,6 +426,65 @@ static void test_junction_grain_displacement_is_tracked(void **state)
     grn_network_destroy(net);
 }
 
+/* Whether any grain's displacement or velocity is a subnormal number. */
+static int state_has_subnormal(const grn_sim *sim)
+{
+    size_t n;
+    assert_ok(grn_sim_grain_count(sim, &n));
+    for (size_t g = 0; g < n; g++) {
+        double u[2], v[2];
+        assert_ok(grn_sim_displacement(sim, g, u));
+        assert_ok(grn_sim_velocity(sim, g, v));
+        for (int c = 0; c < 2; c++)
+            if (fpclassify(u[c]) == FP_SUBNORMAL || fpclassify(v[c]) == FP_SUBNORMAL)
+                return 1;
+    }
+    return 0;
+}
+
+#define FRONT_STEPS 2000ull /* between looks: the front crosses about a grain */
+
+/*
+ * Ahead of a wave the displacements fall faster than exponentially, so with
+ * every overlap above 0 closed they pass through the subnormal numbers (slow
+ * arithmetic) within a few grains of the front. The kernel counts overlaps
+ * up to eps^2 (r_i + r_j) as open (src/kernel.c), which stops the precursor
+ * while its numbers are normal. Dense stepping, both models, the paper's
+ * chain and its 60 degree Y (runs and the junction's general contacts),
+ * until the wave is past the junction (with a floor of 0 the test fails).
+ */
+static void test_wave_front_leaves_no_subnormal_numbers(void **state)
+{
+    (void)state;
+    const grn_model models[2] = {GRN_MODEL_AXIAL, GRN_MODEL_PLANAR};
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = 60.0;
+    for (int m = 0; m < 2; m++) {
+        grn_network *nets[2] = {NULL, NULL};
+        grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+        size_t chain;
+        nets[0] = tu_paper_chain(GRN_PAPER_HERTZ_K, &chain);
+        assert_ok(grn_yjunction_build(&nets[1], &yo, &y));
+        for (int k = 0; k < 2; k++) {
+            grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+            o.model = models[m];
+            o.sleep = 0;
+            grn_sim *sim = NULL;
+            assert_ok(grn_sim_create(&sim, nets[k], &o));
+            if (k == 0)
+                assert_ok(grn_sim_strike_chain(sim, chain, V_IMP));
+            else
+                assert_ok(grn_yjunction_strike(sim, &y, GRN_YJUNCTION_PLUS, V_IMP));
+            for (int look = 0; look < 40; look++) {
+                assert_ok(grn_sim_step(sim, FRONT_STEPS));
+                assert_false(state_has_subnormal(sim));
+            }
+            grn_sim_destroy(sim);
+            grn_network_destroy(nets[k]);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -440,6 +499,7 @@ int main(void)
         cmocka_unit_test(test_axial_and_planar_models_agree_on_straight_chain),
         cmocka_unit_test(test_straight_chain_has_zero_junction_displacement),
         cmocka_unit_test(test_junction_grain_displacement_is_tracked),
+        cmocka_unit_test(test_wave_front_leaves_no_subnormal_numbers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -6,7 +6,9 @@
  * vtable plus up to GRN_FORCE_MAX_PARAMS parameters. Laws are evaluated in
  * batches, one call per group of contacts that share a law, never one
  * indirect call per contact. Every law returns zero force, energy and
- * stiffness for z <= 0: contacts carry no tension.
+ * stiffness for z <= 0: contacts carry no tension. A simulation counts an
+ * overlap up to eps^2 (r_i + r_j) (eps = DBL_EPSILON, about 1e-34 m for
+ * millimetre grains) as open and hands its law z = 0 (docs/theory.md).
  *
  * Built-in laws (z > 0):
  * - Hertz:  F = k z^{3/2},  U = (2/5) k z^{5/2},  dF/dz = (3/2) k z^{1/2}
