@@ -434,6 +434,8 @@ int grn_sim_set_dt(grn_sim *s, double dt)
         return GRN_EINVAL;
     if (!grn__positive(dt))
         return grn__fail(s->err, GRN_EINVAL, "dt must be finite and > 0 (got %g)", dt);
+    if (s->sleeping && dt > s->dt)
+        grn__sleep_wake_all(s); /* a grain asleep still may drift with the longer step */
     s->dt = dt;
     s->t_base = s->t;
     s->k_since_base = 0;

@@ -22,6 +22,21 @@
  * An overlap up to z_open = eps^2 (r_i + r_j) counts as open, here as in the
  * force kernel (kernel.c), so the far precursor of a wave sleeps.
  *
+ * Behind a wave the grains are left at rest to round-off: their overlaps and
+ * speeds are the rounding its passage left in their displacements (overlaps
+ * of 1-100 eps |u|, 1e-21 m on the paper's chain; speeds near 1e-15 m/s).
+ * Two rules let them sleep (without them every grain behind a wave stayed
+ * awake):
+ * - an overlap up to ROUNDING_ULPS eps (|u_k| + |u_{k+1}|) counts as open
+ *   for sleeping. Its Hertz force is below eps times a wave's while |u|
+ *   stays below eps^{-1/3} / ROUNDING_ULPS = 160 of the wave's overlaps (3.4
+ *   behind the paper's wave); between awake grains the kernel still
+ *   evaluates it.
+ * - a grain whose drift per step rounds away (u +- WAKE_SPEED_FACTOR v h ==
+ *   u) does not move under dense stepping. It sleeps *still*: its
+ *   displacement stays as it is and its velocity is kept, as dense stepping
+ *   leaves them (in free flight it would move by v t).
+ *
  * The hub (the grains outside runs, such as a junction, the pinned grains
  * next to them and the general contacts between them) sleeps as a whole:
  * when stepping starts with every hub grain at rest and every hub contact
@@ -32,8 +47,9 @@
  *
  * Sleeping and dense stepping agree to round-off: a woken grain differs from
  * its densely stepped twin only by the rounding of q + v t against the sum of
- * the per-step drifts.
+ * the per-step drifts, and by the rounding-level forces sleeping leaves out.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,6 +62,11 @@
 #define WAKE_ACCEL_FACTOR 2.0 /* safety on the distance the acceleration closes */
 #define SLEEP_HYSTERESIS 2.0  /* sleeping needs this many wake margins of gap */
 #define SETTLE_EVERY 16u      /* steps between looks for grains to put to sleep */
+#define ROUNDING_ULPS 1024.0  /* overlaps within this many roundings of the displacements
+                               * count as open for sleeping (file comment) */
+
+/* s->asleep[d]: awake, asleep in free flight (or at rest), asleep still */
+enum { DOF_AWAKE = 0, DOF_FLYING = 1, DOF_STILL = 2 };
 
 /* ---- set-up --------------------------------------------------------------- */
 
@@ -129,7 +150,27 @@ static double run_z0(const grn_sim *s, const grn__run *r, size_t k)
 /* Position of dof d now, whether it sleeps or not. */
 static double position_now(const grn_sim *s, size_t d)
 {
-    return s->asleep[d] ? s->q[d] + s->v[d] * (s->t - s->t_sleep[d]) : s->q[d];
+    return s->asleep[d] == DOF_FLYING ? s->q[d] + s->v[d] * (s->t - s->t_sleep[d]) : s->q[d];
+}
+
+/* Whether dense stepping leaves the awake dof d where it is: every drift of
+ * a step (up to WAKE_SPEED_FACTOR h v, for the compositions' sub-steps)
+ * rounds away. Never with an adaptive method, whose steps grow (a larger
+ * fixed step wakes every grain: grn_sim_set_dt()). */
+static int drift_rounds_away(const grn_sim *s, size_t d)
+{
+    if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE)
+        return 0;
+    const double q = s->q[d], drift = WAKE_SPEED_FACTOR * s->dt * s->v[d];
+    return q + drift == q && q - drift == q;
+}
+
+/* The velocity dof d's position moves with once asleep: 0 for a still one. */
+static double drift_velocity(const grn_sim *s, size_t d)
+{
+    if (s->asleep[d] == DOF_STILL || (s->asleep[d] == DOF_AWAKE && drift_rounds_away(s, d)))
+        return 0.0;
+    return s->v[d];
 }
 
 /* Relative displacement u_{k+1} - u_k of the grains of contact k now. */
@@ -160,6 +201,19 @@ static inline double run_overlap(const grn_sim *s, const grn__run *r, size_t k)
         return planar_run_overlap(s, r, k);
     const size_t d = r->d0 + k;
     return run_z0(s, r, k) + position_now(s, d) - position_now(s, d + 1);
+}
+
+/* The overlap up to which contact k of run r counts as open for sleeping:
+ * z_open, or ROUNDING_ULPS roundings of the two displacements (file
+ * comment). */
+static double open_overlap(const grn_sim *s, const grn__run *r, size_t k)
+{
+    const size_t d = run_dof(r, k), e = run_dof(r, k + 1);
+    double u = fabs(position_now(s, d)) + fabs(position_now(s, e));
+    if (r->stride == 2)
+        u += fabs(position_now(s, d + 1)) + fabs(position_now(s, e + 1));
+    const double rounding = ROUNDING_ULPS * DBL_EPSILON * u;
+    return rounding > r->z_open ? rounding : r->z_open;
 }
 
 /* Magnitude of the vector x[d .. d+stride-1] (for the wake margins, which
@@ -196,11 +250,12 @@ static int approaching(const grn_sim *s, const grn__run *r, size_t k)
 {
     const size_t d = run_dof(r, k), e = run_dof(r, k + 1);
     if (r->stride == 1)
-        return !(s->v[d] - s->v[e] <= 0.0);
+        return !(drift_velocity(s, d) - drift_velocity(s, e) <= 0.0);
     double u[2], sx, sy, L;
     relative_now(s, r, k, u);
     grn__planar_rest(s, r, k, &sx, &sy, &L);
-    const double rate = (sx + u[0]) * (s->v[e] - s->v[d]) + (sy + u[1]) * (s->v[e + 1] - s->v[d + 1]);
+    const double rate = (sx + u[0]) * (drift_velocity(s, e) - drift_velocity(s, d)) +
+                        (sy + u[1]) * (drift_velocity(s, e + 1) - drift_velocity(s, d + 1));
     return !(rate >= 0.0);
 }
 
@@ -208,7 +263,8 @@ static int approaching(const grn_sim *s, const grn__run *r, size_t k)
  * margin (1 to wake, SLEEP_HYSTERESIS to fall asleep). */
 static int may_close(const grn_sim *s, const grn__run *r, size_t k, double h, double factor)
 {
-    return run_overlap(s, r, k) + factor * wake_margin(s, r, k, h) > r->z_open;
+    const double reach = run_overlap(s, r, k) + factor * wake_margin(s, r, k, h);
+    return reach > r->z_open && reach > open_overlap(s, r, k); /* the cheap test first */
 }
 
 /* Whether any of the `reach` contacts from contact k0 in direction dir may
@@ -235,7 +291,7 @@ static double dof_kinetic(const grn_sim *s, size_t d) { return 0.5 * s->v[d] * s
 static void wake(grn_sim *s, size_t d)
 {
     s->q[d] = position_now(s, d);
-    s->asleep[d] = 0;
+    s->asleep[d] = DOF_AWAKE;
     s->sleep_ke -= dof_kinetic(s, d);
     windows_changed(s);
 }
@@ -249,13 +305,14 @@ static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
 
 static int put_to_sleep(grn_sim *s, size_t d)
 {
-    if (s->v[d] != 0.0) {
+    const int still = drift_rounds_away(s, d);
+    if (s->v[d] != 0.0 && !still) {
         if (grn__reserve((void **)&s->flyers, &s->cap_flyers, s->n_flyers + 1,
                          sizeof(size_t)) != GRN_OK)
             return GRN_ENOMEM;
         s->flyers[s->n_flyers++] = d;
     }
-    s->asleep[d] = 1;
+    s->asleep[d] = still ? DOF_STILL : DOF_FLYING;
     s->t_sleep[d] = s->t;
     s->sleep_ke += dof_kinetic(s, d);
     windows_changed(s);
@@ -341,7 +398,7 @@ static int pins_apart(const grn_sim *s, const grn__run *r)
     if (r->pin_lo > r->pin_hi)
         return 1;
     for (size_t k = r->pin_lo; k < r->pin_hi; k++)
-        if (run_overlap(s, r, k) > r->z_open)
+        if (run_overlap(s, r, k) > open_overlap(s, r, k))
             return 0;
     if (r->pin_lo > 0 && may_close(s, r, r->pin_lo - 1, s->dt, SLEEP_HYSTERESIS))
         return 0;
@@ -430,7 +487,7 @@ static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
  * closed means the previous step missed it: counted as a late wake. */
 static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
 {
-    if (run_overlap(s, r, k) > r->z_open)
+    if (run_overlap(s, r, k) > open_overlap(s, r, k))
         s->late_wakes++;
     wake_into_window(s, r, grain);
 }
@@ -568,7 +625,7 @@ void grn__sleep_sync(grn_sim *s)
     size_t kept = 0;
     for (size_t k = 0; k < s->n_flyers; k++) {
         size_t d = s->flyers[k];
-        if (!s->asleep[d])
+        if (s->asleep[d] != DOF_FLYING)
             continue;
         s->q[d] = position_now(s, d);
         s->t_sleep[d] = s->t;

@@ -313,6 +313,109 @@ static void test_planar_free_flight_is_exact(void **state)
     check_free_flight(GRN_MODEL_PLANAR, v0, v1);
 }
 
+/* Awake dofs of sim now. */
+static size_t awake_now(const grn_sim *sim)
+{
+    size_t awake;
+    assert_int_equal(grn_sim_awake_count(sim, &awake), GRN_OK);
+    return awake;
+}
+
+/*
+ * Behind a wave the grains are left at rest to round-off: overlaps and
+ * speeds that are the rounding its passage left in their displacements
+ * (src/sleep.c). They sleep, so a long chain keeps about the wave's grains
+ * awake however far the wave has run (with only overlaps above 0 counting
+ * as open, every grain behind the wave stayed awake: over 100 here at the
+ * end). A 200-grain chain run to 0.3 ms by every sparse method, against
+ * dense stepping (the awake count for the fixed-step ones).
+ */
+static void test_chain_tail_sleeps_behind_the_wave(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 200;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    const double dt = 2e-9, t_end = 0.3e-3;
+    for (size_t i = 0; i < grn_integrator_type_count(); i++) {
+        const grn_integrator_type *type;
+        assert_int_equal(grn_integrator_type_at(i, &type), GRN_OK);
+        if (!(type->flags & GRN_INTEGRATOR_SPARSE))
+            continue;
+        grn_sim *dense = make_sim(net, type, dt, 0), *sleepy = make_sim(net, type, dt, 1);
+        assert_int_equal(grn_sim_strike_chain(dense, 0, VIMP), GRN_OK);
+        assert_int_equal(grn_sim_strike_chain(sleepy, 0, VIMP), GRN_OK);
+        for (int k = 1; k <= 6; k++) { /* both in the same calls: the same last steps */
+            assert_int_equal(grn_sim_advance_to(dense, t_end * k / 6), GRN_OK);
+            assert_int_equal(grn_sim_advance_to(sleepy, t_end * k / 6), GRN_OK);
+            /* an adaptive method's steps grow: its still grains stay awake */
+            if (!(type->flags & GRN_INTEGRATOR_ADAPTIVE) && awake_now(sleepy) > 40)
+                fail_msg("%s: %zu grains awake at %g s", type->name, awake_now(sleepy),
+                         t_end * k / 6);
+        }
+        assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
+        if (sleepy->late_wakes != 0)
+            fail_msg("%s: %llu late wakes", type->name, sleepy->late_wakes);
+        grn_sim_destroy(dense);
+        grn_sim_destroy(sleepy);
+    }
+    grn_network_destroy(net);
+}
+
+/* A grain whose drift per step rounds away stays where it is under dense
+ * stepping (u + v h == u); asleep, it must too (it sleeps still), where
+ * free flight would move it by v t. Grain 1 of a two-grain chain, displaced
+ * by 1 um away from grain 0 with 1e-15 m/s (a drift of 1e-24 m against a
+ * rounding of 2e-22 m), for 1 ms. */
+static void check_still_grain(grn_model model)
+{
+    grn_network *net = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 2;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    const int planar = model == GRN_MODEL_PLANAR;
+    const double u1[2] = {1e-6, planar ? 1e-6 : 0.0}, v1[2] = {1e-15, planar ? -1e-15 : 0.0};
+    grn_sim *sims[2] = {make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0),
+                        make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1)};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(grn_sim_set_displacement(sims[k], 1, u1), GRN_OK);
+        assert_int_equal(grn_sim_set_velocity(sims[k], 1, v1), GRN_OK);
+        assert_int_equal(grn_sim_advance_to(sims[k], 1e-3), GRN_OK);
+    }
+    assert_int_equal(awake_now(sims[1]), 0);
+    double u[2][2];
+    for (int k = 0; k < 2; k++) {
+        double v[2];
+        assert_int_equal(grn_sim_displacement(sims[k], 1, u[k]), GRN_OK);
+        assert_int_equal(grn_sim_velocity(sims[k], 1, v), GRN_OK);
+        assert_true(u[k][0] == u1[0] && u[k][1] == u1[1]);
+        assert_true(v[0] == v1[0] && v[1] == v1[1]);
+    }
+    /* with steps of 0.1 ms the drift (1e-19 m) no longer rounds away: the
+     * grain must move as it does densely, 1e-17 m in 100 steps */
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(grn_sim_set_dt(sims[k], 1e-4), GRN_OK);
+        assert_int_equal(grn_sim_step(sims[k], 100), GRN_OK);
+        assert_int_equal(grn_sim_displacement(sims[k], 1, u[k]), GRN_OK);
+    }
+    assert_true(fabs(u[0][0] - u1[0] - 1e-17) < 1e-19);
+    for (int c = 0; c < 2; c++)
+        assert_near(u[1][c], u[0][c], 100.0 * DBL_EPSILON * fabs(u1[c]));
+    for (int k = 0; k < 2; k++)
+        grn_sim_destroy(sims[k]);
+    grn_network_destroy(net);
+}
+
+static void test_still_grain_stays_put(void **state)
+{
+    (void)state;
+    check_still_grain(GRN_MODEL_AXIAL);
+    check_still_grain(GRN_MODEL_PLANAR);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -324,6 +427,8 @@ int main(void)
         cmocka_unit_test(test_planar_y_scenes_sleeping_match_dense),
         cmocka_unit_test(test_free_flight_is_exact),
         cmocka_unit_test(test_planar_free_flight_is_exact),
+        cmocka_unit_test(test_chain_tail_sleeps_behind_the_wave),
+        cmocka_unit_test(test_still_grain_stays_put),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -60,6 +60,8 @@ typedef struct grn_sim_options {
      * open cost nothing per step and wake before a neighbour touches them,
      * in either model; grains outside chains (a junction) and their chain
      * neighbours sleep together while all are at rest from the start.
+     * Overlaps and speeds at the level of the rounding of the displacements
+     * (what a wave leaves behind it) count as open and at rest.
      * Results agree with dense stepping to round-off.
      * Needs an integrator with GRN_INTEGRATOR_SPARSE (all but gear5);
      * otherwise every grain is stepped.
@@ -107,7 +109,7 @@ GRN_API int grn_sim_dof_count(const grn_sim *sim, size_t *count);
 GRN_API int grn_sim_time(const grn_sim *sim, double *t);
 /** Time step, s. */
 GRN_API int grn_sim_dt(const grn_sim *sim, double *dt);
-/** Change the time step (finite, > 0). */
+/** Change the time step (finite, > 0). A longer step wakes every sleeping grain. */
 GRN_API int grn_sim_set_dt(grn_sim *sim, double dt);
 /** The integrator type in use. */
 GRN_API int grn_sim_integrator(const grn_sim *sim, const grn_integrator_type **type);
