@@ -40,6 +40,17 @@ static grn_sim *make_sim(const grn_network *net, const grn_integrator_type *type
     return make_model_sim(net, GRN_MODEL_AXIAL, type, dt, sleep);
 }
 
+/* A straight chain of n of the paper's grains. */
+static grn_network *make_chain(size_t n)
+{
+    grn_network *net = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = n;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    return net;
+}
+
 /* Largest velocity and displacement differences between two runs. */
 static void state_difference(const grn_sim *a, const grn_sim *b, double *dv, double *du)
 {
@@ -93,13 +104,22 @@ static void assert_same_state(const grn_sim *dense, const grn_sim *sleepy, doubl
                  dv, dv_tol, du, du_tol);
 }
 
-/* Every sparse integrator on the paper's chain for 100 us: the wave, the
- * striker's tail and the free flight of the far end after ~96 us. */
-static void test_chain_sleeping_matches_dense_for_every_sparse_method(void **state)
+/* Awake dofs of sim now. */
+static size_t awake_now(const grn_sim *sim)
 {
-    (void)state;
-    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
-    const double dt = 2e-9, t_end = 100e-6;
+    size_t awake;
+    assert_int_equal(grn_sim_awake_count(sim, &awake), GRN_OK);
+    return awake;
+}
+
+/* Chain net struck at grain 0, stepped to t_end by every sparse integrator,
+ * dense and sleeping, both in the same `calls` advance_to calls (so with the
+ * same last steps): the states must agree, no wake may come late, and with
+ * max_awake > 0 no more dofs may be awake at the end of a call (not checked
+ * for adaptive methods: their steps grow, so their grains never sleep still). */
+static void chain_against_dense(const grn_network *net, double dt, double t_end, int calls,
+                                size_t max_awake)
+{
     for (size_t i = 0; i < grn_integrator_type_count(); i++) {
         const grn_integrator_type *type;
         assert_int_equal(grn_integrator_type_at(i, &type), GRN_OK);
@@ -108,14 +128,29 @@ static void test_chain_sleeping_matches_dense_for_every_sparse_method(void **sta
         grn_sim *dense = make_sim(net, type, dt, 0), *sleepy = make_sim(net, type, dt, 1);
         assert_int_equal(grn_sim_strike_chain(dense, 0, VIMP), GRN_OK);
         assert_int_equal(grn_sim_strike_chain(sleepy, 0, VIMP), GRN_OK);
-        assert_int_equal(grn_sim_advance_to(dense, t_end), GRN_OK);
-        assert_int_equal(grn_sim_advance_to(sleepy, t_end), GRN_OK);
+        for (int k = 1; k <= calls; k++) {
+            const double t = t_end * k / calls;
+            assert_int_equal(grn_sim_advance_to(dense, t), GRN_OK);
+            assert_int_equal(grn_sim_advance_to(sleepy, t), GRN_OK);
+            const int adaptive = (type->flags & GRN_INTEGRATOR_ADAPTIVE) != 0;
+            if (max_awake > 0 && !adaptive && awake_now(sleepy) > max_awake)
+                fail_msg("%s: %zu dofs awake at %g s", type->name, awake_now(sleepy), t);
+        }
         assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
         if (sleepy->late_wakes != 0)
             fail_msg("%s: %llu late wakes", type->name, sleepy->late_wakes);
         grn_sim_destroy(dense);
         grn_sim_destroy(sleepy);
     }
+}
+
+/* Every sparse integrator on the paper's chain for 100 us: the wave, the
+ * striker's tail and the free flight of the far end after ~96 us. */
+static void test_chain_sleeping_matches_dense_for_every_sparse_method(void **state)
+{
+    (void)state;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
+    chain_against_dense(net, 2e-9, 100e-6, 1, 0);
     grn_network_destroy(net);
 }
 
@@ -272,11 +307,7 @@ static void test_planar_y_scenes_sleeping_match_dense(void **state)
  * position is q0 + v t to the rounding of that product. */
 static void check_free_flight(grn_model model, const double v0[2], const double v1[2])
 {
-    grn_network *net = NULL;
-    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
-    spec.n = 2;
-    assert_int_equal(grn_network_create(&net), GRN_OK);
-    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    grn_network *net = make_chain(2);
     grn_sim *sim = make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1);
     assert_int_equal(grn_sim_set_velocity(sim, 0, v0), GRN_OK);
     assert_int_equal(grn_sim_set_velocity(sim, 1, v1), GRN_OK);
@@ -313,14 +344,6 @@ static void test_planar_free_flight_is_exact(void **state)
     check_free_flight(GRN_MODEL_PLANAR, v0, v1);
 }
 
-/* Awake dofs of sim now. */
-static size_t awake_now(const grn_sim *sim)
-{
-    size_t awake;
-    assert_int_equal(grn_sim_awake_count(sim, &awake), GRN_OK);
-    return awake;
-}
-
 /*
  * Behind a wave the grains are left at rest to round-off: overlaps and
  * speeds that are the rounding its passage left in their displacements
@@ -328,39 +351,13 @@ static size_t awake_now(const grn_sim *sim)
  * awake however far the wave has run (with only overlaps above 0 counting
  * as open, every grain behind the wave stayed awake: over 100 here at the
  * end). A 200-grain chain run to 0.3 ms by every sparse method, against
- * dense stepping (the awake count for the fixed-step ones).
+ * dense stepping.
  */
 static void test_chain_tail_sleeps_behind_the_wave(void **state)
 {
     (void)state;
-    grn_network *net = NULL;
-    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
-    spec.n = 200;
-    assert_int_equal(grn_network_create(&net), GRN_OK);
-    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
-    const double dt = 2e-9, t_end = 0.3e-3;
-    for (size_t i = 0; i < grn_integrator_type_count(); i++) {
-        const grn_integrator_type *type;
-        assert_int_equal(grn_integrator_type_at(i, &type), GRN_OK);
-        if (!(type->flags & GRN_INTEGRATOR_SPARSE))
-            continue;
-        grn_sim *dense = make_sim(net, type, dt, 0), *sleepy = make_sim(net, type, dt, 1);
-        assert_int_equal(grn_sim_strike_chain(dense, 0, VIMP), GRN_OK);
-        assert_int_equal(grn_sim_strike_chain(sleepy, 0, VIMP), GRN_OK);
-        for (int k = 1; k <= 6; k++) { /* both in the same calls: the same last steps */
-            assert_int_equal(grn_sim_advance_to(dense, t_end * k / 6), GRN_OK);
-            assert_int_equal(grn_sim_advance_to(sleepy, t_end * k / 6), GRN_OK);
-            /* an adaptive method's steps grow: its still grains stay awake */
-            if (!(type->flags & GRN_INTEGRATOR_ADAPTIVE) && awake_now(sleepy) > 40)
-                fail_msg("%s: %zu grains awake at %g s", type->name, awake_now(sleepy),
-                         t_end * k / 6);
-        }
-        assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
-        if (sleepy->late_wakes != 0)
-            fail_msg("%s: %llu late wakes", type->name, sleepy->late_wakes);
-        grn_sim_destroy(dense);
-        grn_sim_destroy(sleepy);
-    }
+    grn_network *net = make_chain(200);
+    chain_against_dense(net, 2e-9, 0.3e-3, 6, 40);
     grn_network_destroy(net);
 }
 
@@ -371,11 +368,7 @@ static void test_chain_tail_sleeps_behind_the_wave(void **state)
  * rounding of 2e-22 m), for 1 ms. */
 static void check_still_grain(grn_model model)
 {
-    grn_network *net = NULL;
-    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
-    spec.n = 2;
-    assert_int_equal(grn_network_create(&net), GRN_OK);
-    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    grn_network *net = make_chain(2);
     const int planar = model == GRN_MODEL_PLANAR;
     const double u1[2] = {1e-6, planar ? 1e-6 : 0.0}, v1[2] = {1e-15, planar ? -1e-15 : 0.0};
     grn_sim *sims[2] = {make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0),
