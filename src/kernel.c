@@ -11,13 +11,14 @@
  * built-in Hertz law is evaluated inline.
  *
  * An overlap up to z_open = eps^2 (r_i + r_j) (eps the double precision,
- * 1.2e-34 m for the paper's grains) counts as open: its law sees 0. Such
+ * 2.5e-34 m for the paper's grains) counts as open: its law sees 0. Such
  * overlaps occur only in the far precursor of a wave, whose amplitude falls
  * faster than exponentially through them into the subnormal numbers, and
  * arithmetic on subnormals is slow (dense stepping of the paper's Y took
  * 1.4x as long with it: bench/bench_awake). Their Hertz force, below
- * 6e-41 N for the paper's grains, is below eps^3 of any wave whose overlap
- * exceeds 1e-12 d, so dropping it changes nothing at double precision. The
+ * 6e-40 N for the paper's grains, is below eps^2 times that of any overlap
+ * above 1e-9 d (the paper's waves reach 2.7e-4 d), so dropping it changes
+ * nothing at double precision. The
  * contact energies (sim.c) keep the law's exact value.
  */
 #include <stdlib.h>

@@ -81,8 +81,8 @@ static int alloc_arrays(grn_sim *s, size_t ng, size_t nc)
     s->gcoef = malloc(4 * c1 * sizeof(double));
     s->laws = malloc(c1 * sizeof(grn_force_law));
     return s->mass && s->radius && s->ref && s->axis && s->dof0 && s->ndof &&
-                   s->junction_flag && s->ci && s->cj && s->claw && s->z0 && s->z_open && s->normal &&
-                   s->rest_len && s->gdof && s->gcoef && s->laws
+                   s->junction_flag && s->ci && s->cj && s->claw && s->z0 && s->z_open &&
+                   s->normal && s->rest_len && s->gdof && s->gcoef && s->laws
                ? GRN_OK
                : GRN_ENOMEM;
 }
