@@ -35,10 +35,9 @@
  * After them, the dense cost of the 60 degree runs with subnormal results
  * flushed to zero (x86 only, MXCSR FTZ and DAZ, set for that timing alone):
  * ahead of a wave the displacements decay faster than exponentially through
- * the subnormal range, and arithmetic on subnormals is slow; the ratio is
- * the part of the dense time spent there (sleeping grains never step those
- * grains): the ratio is how much slower dense stepping is for it. The flush
- * changes only forces below about 1e-300 N.
+ * the subnormal range, and arithmetic on subnormals is slow (sleeping grains
+ * never step those grains): the ratio is how much slower dense stepping is
+ * for it. The flush changes only forces below about 1e-300 N.
  *
  * --scaling instead prices the goal on longer chains: the 60 degree "+" and
  * "-" runs with N = 50, 100, 200, 400 grains per chain (the protocol's t_end
@@ -104,6 +103,14 @@ static double overlap_beyond_rest(const grn_network *net, const grn_sim *sim, si
            DBL_EPSILON * DBL_EPSILON * (ri + rj);
 }
 
+/* Dofs of grain g in the axial model: one on an axis, two in the plane. */
+static size_t grain_dofs(const grn_network *net, size_t g)
+{
+    double axis[2];
+    grn_network_grain(net, g, NULL, NULL, NULL, axis);
+    return axis[0] == 0.0 && axis[1] == 0.0 ? 2 : 1;
+}
+
 /* Dofs of the grains with a closed contact now. */
 static size_t closed_dofs(const grn_network *net, const grn_sim *sim, unsigned char *mark)
 {
@@ -118,11 +125,8 @@ static size_t closed_dofs(const grn_network *net, const grn_sim *sim, unsigned c
             mark[i] = mark[j] = 1;
         }
     size_t n = 0;
-    for (size_t g = 0; g < ng; g++) {
-        double axis[2];
-        grn_network_grain(net, g, NULL, NULL, NULL, axis);
-        n += mark[g] ? (axis[0] == 0.0 && axis[1] == 0.0 ? 2 : 1) : 0;
-    }
+    for (size_t g = 0; g < ng; g++)
+        n += mark[g] ? grain_dofs(net, g) : 0;
     return n;
 }
 
@@ -225,7 +229,6 @@ static double chain_cost(size_t n, double squeeze, int sleep)
     return 1e9 * best / ((double)COST_STEPS * (double)n);
 }
 
-
 /* The paper's Y at alpha degrees with n grains per chain. */
 static grn_network *build_y(double alpha, size_t n, grn_yjunction_layout *y)
 {
@@ -271,16 +274,13 @@ static void dense_flushed(double *plain_s, double *flushed_s)
 
 #define N_SCALING 4
 
-/* Dofs of the axial model: one per grain on an axis, two in the plane. */
+/* Dofs of the axial model. */
 static size_t axial_dofs(const grn_network *net)
 {
     size_t ng, n = 0;
     grn_network_grain_count(net, &ng);
-    for (size_t g = 0; g < ng; g++) {
-        double axis[2];
-        grn_network_grain(net, g, NULL, NULL, NULL, axis);
-        n += axis[0] == 0.0 && axis[1] == 0.0 ? 2 : 1;
-    }
+    for (size_t g = 0; g < ng; g++)
+        n += grain_dofs(net, g);
     return n;
 }
 
