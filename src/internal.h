@@ -54,10 +54,15 @@ static inline int grn__wide_vectors(void)
 
 /* GRN_NOINLINE: keep a hot loop a function of its own, so that its code does
  * not depend on what the compiler inlines around it. */
+/* GRN_ALWAYS_INLINE: a small test made every step, inlined into its caller
+ * whatever else the file holds (the compiler's inlining budget changes with
+ * unrelated code). */
 #if defined(__GNUC__) || defined(__clang__)
 #define GRN_NOINLINE __attribute__((noinline))
+#define GRN_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define GRN_NOINLINE
+#define GRN_ALWAYS_INLINE inline
 #endif
 
 /** Clear an error buffer. */

@@ -128,8 +128,6 @@ static void plan_runs(grn_sim *s, unsigned char *written)
         cur->c0 = c;
         cur->count = 1;
         cur->law = s->claw[c];
-        cur->pin_lo = 1;
-        cur->pin_hi = 0;
     }
     for (size_t r = 0; r < s->n_runs; r++) {
         grn__run *run = &s->runs[r];
@@ -501,7 +499,7 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
 
 static void run_forces(grn_sim *s, const grn__run *r, const double *q, double *a)
 {
-    size_t iv[4];
+    size_t iv[2 * GRN_RUN_INTERVALS];
     size_t n = grn__run_intervals(r, iv);
     for (size_t k = 0; k < n; k++) {
         if (r->stride == 2)

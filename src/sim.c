@@ -683,7 +683,7 @@ int grn__sim_total_energy(grn_sim *s, double *total)
             energy += 0.5 * s->v[d] * s->v[d] / s->im[d];
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
-        size_t iv[4], n_iv = grn__run_intervals(run, iv);
+        size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
             if (iv[2 * k] < iv[2 * k + 1])
                 energy += contacts_energy(s, run->c0 + iv[2 * k], iv[2 * k + 1] - iv[2 * k]);

@@ -9,6 +9,19 @@
  * in a small buffer in cache and each block costs one law call. */
 #define GRN_BLOCK 256
 
+/* Pinned intervals kept per run (sleep.c): touched grains beyond this many
+ * separate groups are joined into the last interval (more grains stay
+ * awake, none is missed). Two cover an axial run joined to something at
+ * both ends. */
+#define GRN_RUN_PINS 3
+/* Most intervals grn__run_intervals() returns: the window and the pins. */
+#define GRN_RUN_INTERVALS (GRN_RUN_PINS + 1)
+
+/* A closed interval of grains lo .. hi of a run. */
+typedef struct grn__span {
+    size_t lo, hi;
+} grn__span;
+
 /* A run: contacts c0..c0+count-1 joining consecutive grains 0..count of a
  * chain, whose dofs are d0 + stride k (+1 in the plane). Axial model
  * (stride 1): the grains move along one axis and contact k has overlap
@@ -26,40 +39,47 @@ typedef struct grn__run {
     double z0, im;    /* the uniform values */
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
     /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
-     * window lo .. hi, which grows and shrinks with the motion (sleep.c),
-     * and the pinned grains pin_lo .. pin_hi, which touch contacts outside
-     * the run and sleep only with the hub (sleep.c). Either is empty when
-     * its lo > hi. grn__run_intervals() merges them. */
-    size_t lo, hi, pin_lo, pin_hi;
-    size_t hub_pin_lo, hub_pin_hi; /* the pins, kept while the hub sleeps */
+     * window lo .. hi (empty when lo > hi), which grows and shrinks with the
+     * motion (sleep.c), and the pinned intervals pins[0 .. n_pins-1]
+     * (sorted, apart), which touch contacts outside the run and sleep only
+     * with the hub (sleep.c): while the hub sleeps, pins_on is 0, otherwise
+     * n_pins. grn__run_intervals() merges them. */
+    size_t lo, hi;
+    grn__span pins[GRN_RUN_PINS];
+    size_t n_pins, pins_on;
     double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
 } grn__run;
 
-/* The awake grains of a run as at most two disjoint intervals [iv[2k],
- * iv[2k+1]] (grain indices in the run, inclusive), sorted, merged where they
- * touch, so that every contact between two awake grains lies inside one
- * interval. */
-static inline size_t grn__run_intervals(const grn__run *r, size_t iv[4])
+/* Append [lo, hi] to the sorted intervals iv[0 .. 2n-1], merged with the
+ * last where they touch; returns the new count. */
+static inline size_t grn__append_interval(size_t *iv, size_t n, size_t lo, size_t hi)
 {
-    size_t n = 0;
-    size_t a[2][2] = {{r->lo, r->hi}, {r->pin_lo, r->pin_hi}};
-    if (a[0][0] > a[0][1] || (a[1][0] <= a[1][1] && a[1][0] < a[0][0])) {
-        size_t t0 = a[0][0], t1 = a[0][1];
-        a[0][0] = a[1][0], a[0][1] = a[1][1];
-        a[1][0] = t0, a[1][1] = t1;
+    if (n > 0 && lo <= iv[2 * n - 1] + 1) {
+        if (hi > iv[2 * n - 1])
+            iv[2 * n - 1] = hi;
+        return n;
     }
-    for (int k = 0; k < 2; k++) {
-        if (a[k][0] > a[k][1])
-            continue;
-        if (n > 0 && a[k][0] <= iv[2 * n - 1] + 1) {
-            if (a[k][1] > iv[2 * n - 1])
-                iv[2 * n - 1] = a[k][1];
-            continue;
-        }
-        iv[2 * n] = a[k][0];
-        iv[2 * n + 1] = a[k][1];
-        n++;
-    }
+    iv[2 * n] = lo;
+    iv[2 * n + 1] = hi;
+    return n + 1;
+}
+
+/* The awake grains of a run as at most GRN_RUN_INTERVALS disjoint intervals
+ * [iv[2k], iv[2k+1]] (grain indices in the run, inclusive), sorted, merged
+ * where they touch, so that every contact between two awake grains lies
+ * inside one interval. Called for every run at every step: the window is
+ * placed among the (sorted) pins in one pass. */
+static inline size_t grn__run_intervals(const grn__run *r, size_t iv[2 * GRN_RUN_INTERVALS])
+{
+    size_t n = 0, p = 0;
+    const int window = r->lo <= r->hi;
+    if (window)
+        for (; p < r->pins_on && r->pins[p].lo <= r->lo; p++)
+            n = grn__append_interval(iv, n, r->pins[p].lo, r->pins[p].hi);
+    if (window)
+        n = grn__append_interval(iv, n, r->lo, r->hi);
+    for (; p < r->pins_on; p++)
+        n = grn__append_interval(iv, n, r->pins[p].lo, r->pins[p].hi);
     return n;
 }
 

@@ -80,20 +80,25 @@ static void windows_changed(grn_sim *s)
 /* First dof of grain k of run r. */
 static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * k; }
 
+/* Pin grain k of run r and its neighbours; called with k ascending. A
+ * group that touches the last pinned interval joins it, and so does every
+ * group beyond GRN_RUN_PINS intervals. */
 static void pin(grn__run *r, size_t k)
 {
-    if (r->pin_lo > r->pin_hi) {
-        r->pin_lo = r->pin_hi = k;
+    const grn__span span = {k > 0 ? k - 1 : 0, k < r->count ? k + 1 : r->count};
+    grn__span *last = r->n_pins > 0 ? &r->pins[r->n_pins - 1] : NULL;
+    if (last && (span.lo <= last->hi + 1 || r->n_pins == GRN_RUN_PINS)) {
+        last->hi = span.hi > last->hi ? span.hi : last->hi;
         return;
     }
-    r->pin_lo = k < r->pin_lo ? k : r->pin_lo;
-    r->pin_hi = k > r->pin_hi ? k : r->pin_hi;
+    r->pins[r->n_pins++] = span;
 }
 
 /* Grains that other contacts act on (general contacts, another run) must
  * stay awake, and so must their neighbours in the run, so that every window
  * edge feels only the contacts of its run. A grain is marked by its first
- * dof. */
+ * dof. The pins of a run are the groups of such grains: an axial run joined
+ * to junctions at both ends has two, and its grains in between sleep. */
 static int setup_pins(grn_sim *s)
 {
     unsigned char *cover = calloc(s->n_dof, 1), *touched = calloc(s->n_dof, 1);
@@ -118,10 +123,7 @@ static int setup_pins(grn_sim *s)
         for (size_t k = 0; k <= run->count; k++)
             if (touched[run_dof(run, k)])
                 pin(run, k);
-        if (run->pin_lo <= run->pin_hi) {
-            run->pin_lo -= run->pin_lo > 0;
-            run->pin_hi += run->pin_hi < run->count;
-        }
+        run->pins_on = run->n_pins;
     }
     free(cover);
     free(touched);
@@ -132,8 +134,8 @@ int grn__sleep_setup(grn_sim *s)
 {
     s->t_sleep = calloc(s->n_dof, sizeof(double));
     s->asleep = calloc(s->n_dof, 1);
-    /* at most two intervals per run (grn__run_intervals()), two edges each */
-    s->edges = malloc((4 * s->n_runs + 1) * sizeof *s->edges);
+    /* at most GRN_RUN_INTERVALS intervals per run, two edges each */
+    s->edges = malloc((2 * GRN_RUN_INTERVALS * s->n_runs + 1) * sizeof *s->edges);
     s->edges_dirty = 1;
     if (!s->t_sleep || !s->asleep || !s->edges)
         return GRN_ENOMEM;
@@ -261,7 +263,8 @@ static int approaching(const grn_sim *s, const grn__run *r, size_t k)
 
 /* Whether contact k may close within a step of h, with `factor` times the
  * margin (1 to wake, SLEEP_HYSTERESIS to fall asleep). */
-static int may_close(const grn_sim *s, const grn__run *r, size_t k, double h, double factor)
+static GRN_ALWAYS_INLINE int may_close(const grn_sim *s, const grn__run *r, size_t k, double h,
+                                        double factor)
 {
     const double reach = run_overlap(s, r, k) + factor * wake_margin(s, r, k, h);
     return reach > r->z_open && reach > open_overlap(s, r, k); /* the cheap test first */
@@ -271,8 +274,8 @@ static int may_close(const grn_sim *s, const grn__run *r, size_t k, double h, do
  * close within a step: within one step a disturbance crosses up to `reach`
  * contacts (grn_integrator_type::reach), so a sleeping grain is woken that
  * many contacts ahead of it. */
-static int reach_may_close(const grn_sim *s, const grn__run *r, size_t k0, int dir, double h,
-                           double factor)
+static GRN_ALWAYS_INLINE int reach_may_close(const grn_sim *s, const grn__run *r, size_t k0,
+                                              int dir, double h, double factor)
 {
     for (unsigned j = 0; j < s->reach; j++) {
         if (dir < 0 && j > k0)
@@ -327,7 +330,20 @@ static int put_grain_to_sleep(grn_sim *s, const grn__run *r, size_t k)
     return GRN_OK;
 }
 
-static int pinned(const grn__run *r, size_t k) { return k >= r->pin_lo && k <= r->pin_hi; }
+static int in_span(const grn__span *p, size_t k) { return k >= p->lo && k <= p->hi; }
+
+/* The pin of run r (awake ones only, or all with all = 1) that holds grain
+ * k, or NULL. */
+static const grn__span *pin_holding(const grn__run *r, size_t k, int all)
+{
+    const size_t n = all ? r->n_pins : r->pins_on;
+    for (size_t p = 0; p < n; p++)
+        if (in_span(&r->pins[p], k))
+            return &r->pins[p];
+    return NULL;
+}
+
+static int pinned(const grn__run *r, size_t k) { return pin_holding(r, k, 0) != NULL; }
 
 /* ---- the hub ------------------------------------------------------------------ */
 
@@ -335,16 +351,14 @@ static void restore_pins(grn_sim *s)
 {
     if (!s->hub_asleep)
         return;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        s->runs[r].pin_lo = s->runs[r].hub_pin_lo;
-        s->runs[r].pin_hi = s->runs[r].hub_pin_hi;
-    }
+    for (size_t r = 0; r < s->n_runs; r++)
+        s->runs[r].pins_on = s->runs[r].n_pins;
     s->hub_asleep = 0;
 }
 
 /* Call fn on every dof of the hub: the dofs outside runs, then the pinned
- * grains' dofs of each run (the pins as kept while the hub sleeps). Stops at
- * the first status other than GRN_OK and returns it. */
+ * grains' dofs of each run (asleep or not). Stops at the first status other
+ * than GRN_OK and returns it. */
 static int for_hub_dofs(grn_sim *s, int (*fn)(grn_sim *, size_t))
 {
     int rc = GRN_OK;
@@ -352,11 +366,10 @@ static int for_hub_dofs(grn_sim *s, int (*fn)(grn_sim *, size_t))
         rc = fn(s, s->zero_dofs[k]);
     for (size_t r = 0; r < s->n_runs && rc == GRN_OK; r++) {
         const grn__run *run = &s->runs[r];
-        const size_t lo = s->hub_asleep ? run->hub_pin_lo : run->pin_lo;
-        const size_t hi = s->hub_asleep ? run->hub_pin_hi : run->pin_hi;
-        for (size_t k = lo; k <= hi && lo <= hi && rc == GRN_OK; k++)
-            for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
-                rc = fn(s, run_dof(run, k) + c);
+        for (size_t p = 0; p < run->n_pins && rc == GRN_OK; p++)
+            for (size_t k = run->pins[p].lo; k <= run->pins[p].hi && rc == GRN_OK; k++)
+                for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
+                    rc = fn(s, run_dof(run, k) + c);
     }
     return rc;
 }
@@ -391,25 +404,32 @@ static int general_contacts_open(const grn_sim *s)
     return 1;
 }
 
-/* Whether the pins of run r keep to themselves: their contacts open, and
- * the contacts to their neighbours open with twice the wake margin. */
-static int pins_apart(const grn_sim *s, const grn__run *r)
+/* Whether the grains of pin p of run r keep to themselves: their contacts
+ * open, and the contacts to their neighbours open with twice the wake
+ * margin. */
+static int pin_apart(const grn_sim *s, const grn__run *r, const grn__span *p)
 {
-    if (r->pin_lo > r->pin_hi)
-        return 1;
-    for (size_t k = r->pin_lo; k < r->pin_hi; k++)
+    for (size_t k = p->lo; k < p->hi; k++)
         if (run_overlap(s, r, k) > open_overlap(s, r, k))
             return 0;
-    if (r->pin_lo > 0 && may_close(s, r, r->pin_lo - 1, s->dt, SLEEP_HYSTERESIS))
+    if (p->lo > 0 && may_close(s, r, p->lo - 1, s->dt, SLEEP_HYSTERESIS))
         return 0;
-    return !(r->pin_hi < r->count && may_close(s, r, r->pin_hi, s->dt, SLEEP_HYSTERESIS));
+    return !(p->hi < r->count && may_close(s, r, p->hi, s->dt, SLEEP_HYSTERESIS));
+}
+
+static int pins_apart(const grn_sim *s, const grn__run *r)
+{
+    for (size_t p = 0; p < r->n_pins; p++)
+        if (!pin_apart(s, r, &r->pins[p]))
+            return 0;
+    return 1;
 }
 
 static int hub_may_sleep(grn_sim *s)
 {
     int any = s->n_zero_dofs > 0;
     for (size_t r = 0; r < s->n_runs; r++)
-        any |= s->runs[r].pin_lo <= s->runs[r].pin_hi;
+        any |= s->runs[r].n_pins > 0;
     if (!any || for_hub_dofs(s, hub_dof_at_rest) != GRN_OK || !general_contacts_open(s))
         return 0;
     for (size_t r = 0; r < s->n_runs; r++)
@@ -418,8 +438,8 @@ static int hub_may_sleep(grn_sim *s)
     return 1;
 }
 
-/* Put the hub to sleep if it is at rest: the pins step aside (kept in
- * hub_pin_lo/hi), so that windows, ranges and intervals leave them out. */
+/* Put the hub to sleep if it is at rest: the pins step aside (pins_on = 0),
+ * so that windows, ranges and intervals leave them out. */
 static int settle_hub(grn_sim *s)
 {
     s->hub_checked = 1;
@@ -427,13 +447,8 @@ static int settle_hub(grn_sim *s)
         return GRN_OK;
     if (for_hub_dofs(s, put_to_sleep) != GRN_OK)
         return GRN_ENOMEM; /* not expected: dofs at rest need no flyer entry */
-    for (size_t r = 0; r < s->n_runs; r++) {
-        grn__run *run = &s->runs[r];
-        run->hub_pin_lo = run->pin_lo;
-        run->hub_pin_hi = run->pin_hi;
-        run->pin_lo = 1;
-        run->pin_hi = 0;
-    }
+    for (size_t r = 0; r < s->n_runs; r++)
+        s->runs[r].pins_on = 0;
     s->hub_asleep = 1;
     return GRN_OK;
 }
@@ -470,7 +485,7 @@ static int awake(const grn__run *r, size_t k)
  * free flight) wake too. */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 {
-    if (s->hub_asleep && k >= r->hub_pin_lo && k <= r->hub_pin_hi)
+    if (s->hub_asleep && pin_holding(r, k, 1))
         wake_hub(s);
     size_t lo = k, hi = k;
     if (r->lo <= r->hi) {
@@ -484,8 +499,9 @@ static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 }
 
 /* Wake the sleeping neighbour behind contact k of run r; a contact already
- * closed means the previous step missed it: counted as a late wake. */
-static void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
+ * closed means the previous step missed it: counted as a late wake. Not
+ * inlined: it is rare, and the edge checks made every step stay compact. */
+static GRN_NOINLINE void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
 {
     if (run_overlap(s, r, k) > open_overlap(s, r, k))
         s->late_wakes++;
@@ -500,7 +516,7 @@ static void build_edges(grn_sim *s)
     size_t n = 0;
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
-        size_t iv[4], n_iv = grn__run_intervals(run, iv);
+        size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++) {
             const size_t a = iv[2 * k], b = iv[2 * k + 1];
             if (a > 0)
@@ -566,19 +582,19 @@ static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
     return 1;
 }
 
-/* The pinned dofs are awake on their own: a window edge inside them moves
- * past them, so that the window can leave the pins behind. */
+/* The pinned dofs are awake on their own: a window edge inside a pin moves
+ * past it, so that the window can leave the pins behind (a pin inside the
+ * window stays inside). */
 static void window_off_pins(grn__run *r)
 {
-    if (r->lo > r->hi || r->pin_lo > r->pin_hi)
-        return;
-    if (pinned(r, r->lo))
-        r->lo = r->pin_hi + 1;
-    if (r->lo <= r->hi && pinned(r, r->hi)) {
-        if (r->pin_lo == 0 || r->pin_lo - 1 < r->lo)
+    const grn__span *p;
+    while (r->lo <= r->hi && (p = pin_holding(r, r->lo, 0)) != NULL)
+        r->lo = p->hi + 1;
+    while (r->lo <= r->hi && (p = pin_holding(r, r->hi, 0)) != NULL) {
+        if (p->lo == 0 || p->lo - 1 < r->lo)
             r->lo = r->hi + 1;
         else
-            r->hi = r->pin_lo - 1;
+            r->hi = p->lo - 1;
     }
 }
 
@@ -656,7 +672,7 @@ static int build_ranges(grn_sim *s)
     size_t n = 0;
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
-        size_t iv[4], n_iv = grn__run_intervals(run, iv);
+        size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
             if (push_range(s, &n, run_dof(run, iv[2 * k]), run_dof(run, iv[2 * k + 1] + 1)) !=
                 GRN_OK)
@@ -696,7 +712,7 @@ size_t grn__sleep_awake_count(const grn_sim *s)
     size_t n = s->hub_asleep ? 0 : s->n_zero_dofs;
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
-        size_t iv[4], n_iv = grn__run_intervals(run, iv);
+        size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
             n += run->stride *
                  (iv[2 * k + 1] - iv[2 * k] + 1 - (run->shares_first && iv[2 * k] == 0));

@@ -409,6 +409,139 @@ static void test_still_grain_stays_put(void **state)
     check_still_grain(GRN_MODEL_PLANAR);
 }
 
+/* Chains of n grains joined end to end by loose junction grains (two dofs
+ * in both models), bending by 0.5 rad at each junction and back at the
+ * next: in the axial model the middle chains are runs with a junction at
+ * both ends. */
+static grn_network *make_zigzag(size_t chains, size_t n)
+{
+    grn_network *net = NULL;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    const grn_force_law law = {grn_force_hertz, {GRN_PAPER_HERTZ_K, 0.0, 0.0, 0.0}};
+    double origin[2] = {0.0, 0.0};
+    size_t junction = GRN_NONE;
+    for (size_t c = 0; c < chains; c++) {
+        grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+        spec.n = n;
+        spec.axis[0] = cos(c % 2 ? 0.5 : 0.0);
+        spec.axis[1] = sin(c % 2 ? 0.5 : 0.0);
+        spec.origin[0] = origin[0];
+        spec.origin[1] = origin[1];
+        spec.attach_to = junction;
+        size_t chain, last;
+        assert_int_equal(grn_chain_add(net, &spec, &chain), GRN_OK);
+        if (c + 1 == chains)
+            break;
+        assert_int_equal(grn_chain_grain(net, chain, n, &last), GRN_OK);
+        for (int k = 0; k < 2; k++)
+            origin[k] += (double)(n + 1) * spec.diameter * spec.axis[k];
+        assert_int_equal(grn_network_add_grain(net, spec.mass, 0.5 * spec.diameter, origin, NULL,
+                                               &junction),
+                         GRN_OK);
+        assert_int_equal(grn_network_add_contact(net, last, junction, &law, NULL), GRN_OK);
+    }
+    return net;
+}
+
+/* A chain of n grains along x with side chains of n_side grains at 60
+ * degrees, attached to the grains listed in at[0 .. n_at-1]. */
+static grn_network *make_comb(size_t n, const size_t *at, size_t n_at, size_t n_side)
+{
+    grn_network *net = make_chain(n);
+    for (size_t k = 0; k < n_at; k++) {
+        grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+        spec.n = n_side;
+        spec.axis[0] = 0.5;
+        spec.axis[1] = sqrt(0.75);
+        assert_int_equal(grn_chain_grain(net, 0, at[k], &spec.attach_to), GRN_OK);
+        assert_int_equal(grn_network_grain(net, spec.attach_to, NULL, NULL, spec.origin, NULL),
+                         GRN_OK);
+        assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    }
+    return net;
+}
+
+/* Chain `struck` of net struck, stepped to t_end with velocity Verlet in `calls`
+ * calls, dense and sleeping: no more than max_awake dofs awake at t_end, no
+ * late wake, and the states as close as those of a dense
+ * run whose striker starts one coordinate rounding away (collisions at the
+ * junctions amplify roundings: check_y_scenes()). */
+static void network_against_dense(const grn_network *net, size_t struck, grn_model model,
+                                  double t_end, int calls, size_t max_awake)
+{
+    const double dt = 1e-9;
+    grn_sim *dense = make_model_sim(net, model, grn_integrator_verlet, dt, 0);
+    grn_sim *sleepy = make_model_sim(net, model, grn_integrator_verlet, dt, 1);
+    grn_sim *nudged = make_model_sim(net, model, grn_integrator_verlet, dt, 0);
+    grn_sim *sims[3] = {dense, sleepy, nudged};
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(grn_sim_strike_chain(sims[k], struck, VIMP), GRN_OK);
+    size_t striker, n, n_struck;
+    double axis[2];
+    assert_int_equal(grn_chain_layout(net, struck, &n_struck, axis), GRN_OK);
+    assert_int_equal(grn_chain_grain(net, struck, n_struck, &striker), GRN_OK);
+    assert_int_equal(grn_network_grain_count(net, &n), GRN_OK);
+    const double extent = (double)n * TU_DIAMETER;
+    const double nudge[2] = {DBL_EPSILON * extent * axis[0], DBL_EPSILON * extent * axis[1]};
+    assert_int_equal(grn_sim_set_displacement(nudged, striker, nudge), GRN_OK);
+    for (int c = 1; c <= calls; c++)
+        for (int k = 0; k < 3; k++)
+            assert_int_equal(grn_sim_advance_to(sims[k], t_end * c / calls), GRN_OK);
+    if (awake_now(sleepy) > max_awake)
+        fail_msg("%zu dofs awake at the end", awake_now(sleepy));
+    double dv_nudge, du_nudge;
+    state_difference(dense, nudged, &dv_nudge, &du_nudge);
+    assert_same_state(dense, sleepy, t_end / dt, dv_nudge, du_nudge);
+    if (sleepy->late_wakes != 0)
+        fail_msg("%llu late wakes", sleepy->late_wakes);
+    for (int k = 0; k < 3; k++)
+        grn_sim_destroy(sims[k]);
+}
+
+/* A wave through two junctions (axial model; the last chain struck at its
+ * free end) and off the first chain's free end by 0.2 ms. The hub stays
+ * awake once woken: the two junction grains (2 dofs each) and the pinned
+ * pairs of grains at both ends of the middle chain and at one end of the
+ * others, 12 dofs; the grains between the middle chain's pins sleep (with
+ * one pinned interval per run, all 30 of them stayed awake: 38 dofs). */
+static void test_chain_between_two_junctions_sleeps(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(3, 30);
+    network_against_dense(net, 2, GRN_MODEL_AXIAL, 0.2e-3, 10, 12);
+    grn_network_destroy(net);
+}
+
+/* Side chains on the grains 10, 20, 30 and 40 of a 50-grain chain, struck
+ * at its free grain 50. In the
+ * plane the main chain is one run with four groups of pinned grains in its
+ * middle: three pinned intervals, the last two groups joined (grains 29 to
+ * 41); in the axial model each attachment is a junction and the main chain
+ * splits into runs pinned at their ends. Either way the grains the wave has
+ * left sleep: at 0.12 ms, when it has left the main chain, 54 dofs are awake
+ * in the plane (pins and the side chains' waves) and 27 in the axial model;
+ * with one pinned interval per run the main chain's grains 8 to 41 would
+ * stay awake (68 dofs in the plane, 34 axially) besides. */
+static void test_side_chains_pin_only_their_grains(void **state)
+{
+    (void)state;
+    const size_t at[] = {10, 20, 30, 40};
+    grn_network *net = make_comb(50, at, 4, 8);
+    grn_sim *sim = make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 1);
+    const grn__run *main_run = &sim->runs[0];
+    assert_int_equal(main_run->count, 49);
+    assert_int_equal(main_run->n_pins, 3);
+    const size_t want[3][2] = {{8, 10}, {18, 20}, {28, 40}}; /* run grain = chain grain - 1 */
+    for (int p = 0; p < 3; p++) {
+        assert_int_equal(main_run->pins[p].lo, want[p][0]);
+        assert_int_equal(main_run->pins[p].hi, want[p][1]);
+    }
+    grn_sim_destroy(sim);
+    network_against_dense(net, 0, GRN_MODEL_PLANAR, 0.12e-3, 6, 60);
+    network_against_dense(net, 0, GRN_MODEL_AXIAL, 0.12e-3, 6, 32);
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -422,6 +555,8 @@ int main(void)
         cmocka_unit_test(test_planar_free_flight_is_exact),
         cmocka_unit_test(test_chain_tail_sleeps_behind_the_wave),
         cmocka_unit_test(test_still_grain_stays_put),
+        cmocka_unit_test(test_chain_between_two_junctions_sleeps),
+        cmocka_unit_test(test_side_chains_pin_only_their_grains),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
