@@ -497,10 +497,15 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
     }
 }
 
-static void run_forces(grn_sim *s, const grn__run *r, const double *q, double *a)
+/* The forces of run r's awake intervals: those kept in run_iv while they
+ * are up to date (dense stepping, or sleeping grains with the lists up to
+ * date: sleep.c), computed otherwise. */
+static void run_forces(grn_sim *s, size_t run, int cached, const double *q, double *a)
 {
-    size_t iv[2 * GRN_RUN_INTERVALS];
-    size_t n = grn__run_intervals(r, iv);
+    const grn__run *r = &s->runs[run];
+    size_t own[2 * GRN_RUN_INTERVALS];
+    const size_t *iv = cached ? s->run_iv + 2 * GRN_RUN_INTERVALS * run : own;
+    const size_t n = cached ? s->run_n_iv[run] : grn__run_intervals(r, own);
     for (size_t k = 0; k < n; k++) {
         if (r->stride == 2)
             planar_interval_forces(s, r, iv[2 * k], iv[2 * k + 1], q, a);
@@ -613,10 +618,9 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
         planar_scatter(s, closed[k], s->fbuf[k], s->nbuf + 2 * k, a);
 }
 
-/* One block of general contacts general[g0 .. g0+nb-1], all of one law. */
-static void general_block(grn_sim *s, size_t g0, size_t nb, const double *q, double *a)
+/* One block of general contacts list[0 .. nb-1], all of one law. */
+static void general_block(grn_sim *s, const size_t *list, size_t nb, const double *q, double *a)
 {
-    const size_t *list = s->general + g0;
     const grn_force_law *law = &s->laws[s->claw[list[0]]];
     if (s->model == GRN_MODEL_PLANAR)
         planar_block(s, list, nb, law, q, a);
@@ -624,27 +628,62 @@ static void general_block(grn_sim *s, size_t g0, size_t nb, const double *q, dou
         axial_block(s, list, nb, law, q, a);
 }
 
-static void general_forces(grn_sim *s, const double *q, double *a)
+/* The general contacts list[0 .. n-1] (sorted by law), in blocks of one law. */
+static void general_forces(grn_sim *s, const size_t *list, size_t n, const double *q, double *a)
 {
     size_t g = 0;
-    while (g < s->n_general) {
-        size_t law = s->claw[s->general[g]], nb = 1;
-        while (nb < GRN_BLOCK && g + nb < s->n_general && s->claw[s->general[g + nb]] == law)
+    while (g < n) {
+        size_t law = s->claw[list[g]], nb = 1;
+        while (nb < GRN_BLOCK && g + nb < n && s->claw[list[g + nb]] == law)
             nb++;
-        general_block(s, g, nb, q, a);
+        general_block(s, list + g, nb, q, a);
         g += nb;
     }
 }
 
+static void clear_dofs(const size_t *dofs, size_t n, double *a)
+{
+    for (size_t k = 0; k < n; k++)
+        a[dofs[k]] = 0.0;
+}
+
+/* The dofs outside runs and the general contacts of part k of the hubs:
+ * all of them at once while every hub is awake (one part), otherwise those
+ * of the k-th awake hub (sleep.c: a sleeping hub's contacts are open). */
+static void hub_part(const grn_sim *s, int listed, size_t k, const size_t **dofs, size_t *n_dofs,
+                     const size_t **general, size_t *n_general)
+{
+    if (s->n_hubs_asleep == 0) {
+        *dofs = s->zero_dofs, *n_dofs = s->n_zero_dofs;
+        *general = s->general, *n_general = s->n_general;
+        return;
+    }
+    const grn__hub *hub = &s->hubs[listed ? s->awake_hubs[k] : k];
+    *dofs = s->hub_dofs + hub->dof0, *n_dofs = hub->awake ? hub->n_dofs : 0;
+    *general = s->hub_general + hub->gen0, *n_general = hub->awake ? hub->n_general : 0;
+}
+
+/* While grains sleep and the awake lists are up to date (sleep.c), only the
+ * runs with an awake grain and the awake hubs are looked at. */
 void grn__kernel_accel(grn_sim *s, const double *q, double *a)
 {
     s->last_a = a;
-    for (size_t k = 0; k < s->n_zero_dofs; k++)
-        a[s->zero_dofs[k]] = 0.0;
-    for (size_t r = 0; r < s->n_runs; r++)
-        run_forces(s, &s->runs[r], q, a);
-    if (!s->hub_asleep) /* a sleeping hub's contacts are open (sleep.c) */
-        general_forces(s, q, a);
+    const int listed = s->sleeping && !s->ranges_dirty;
+    const int cached = !s->sleeping || !s->ranges_dirty;
+    const size_t parts = s->n_hubs_asleep == 0 ? 1 : listed ? s->n_awake_hubs : s->n_hubs;
+    const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
+    const size_t *dofs, *general;
+    size_t n_dofs, n_general;
+    for (size_t k = 0; k < parts; k++) {
+        hub_part(s, listed, k, &dofs, &n_dofs, &general, &n_general);
+        clear_dofs(dofs, n_dofs, a);
+    }
+    for (size_t k = 0; k < n_runs; k++)
+        run_forces(s, listed ? s->active_runs[k] : k, cached, q, a);
+    for (size_t k = 0; k < parts; k++) {
+        hub_part(s, listed, k, &dofs, &n_dofs, &general, &n_general);
+        general_forces(s, general, n_general, q, a);
+    }
 }
 
 void grn__kernel_overlaps(const grn_sim *s, size_t c0, size_t n, double *z)

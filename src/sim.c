@@ -378,7 +378,9 @@ void grn_sim_destroy(grn_sim *s)
                       s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->runs,
                       s->general, s->zero_dofs, s->region_n, s->region_grains,
                       s->chain_first, s->chain_n, s->chain_axis, s->junctions, s->ws,
-                      s->t_sleep, s->asleep, s->flyers, s->ranges, s->edges};
+                      s->t_sleep, s->asleep, s->flyers, s->ranges, s->edges,
+                      s->hubs, s->hub_dofs, s->hub_general, s->hub_pins, s->active_runs,
+                      s->awake_hubs, s->awake_junctions, s->run_iv, s->run_n_iv};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(arrays[k]);
     free(s);
@@ -773,10 +775,17 @@ static grn_system sim_system(grn_sim *s)
     return sys;
 }
 
+/* The largest junction displacement so far. While grains sleep only the
+ * awake junction grains are looked at: a sleeping one's q does not change
+ * (a hub's grains sleep where they stay put; one asleep in free flight in a
+ * planar run is brought up to date, and looked at, when it wakes). */
 static void track_junctions(grn_sim *s)
 {
-    for (size_t k = 0; k < s->n_junctions; k++) {
-        size_t g = s->junctions[k];
+    const int listed = s->sleeping && !s->ranges_dirty;
+    const size_t *list = listed ? s->awake_junctions : s->junctions;
+    const size_t n = listed ? s->n_awake_junctions : s->n_junctions;
+    for (size_t k = 0; k < n; k++) {
+        size_t g = list[k];
         double u[2];
         grn__sim_grain_displacement(s, g, u);
         /* squared, over d^2: no square root or division per step */

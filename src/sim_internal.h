@@ -17,10 +17,23 @@
 /* Most intervals grn__run_intervals() returns: the window and the pins. */
 #define GRN_RUN_INTERVALS (GRN_RUN_PINS + 1)
 
-/* A closed interval of grains lo .. hi of a run. */
-typedef struct grn__span {
+/* Pinned grains lo .. hi of a run (a closed interval), part of hub `hub`
+ * (sleep.c), awake or asleep with it. */
+typedef struct grn__pin {
     size_t lo, hi;
-} grn__span;
+    size_t hub;
+    int awake;
+} grn__pin;
+
+/* A hub (sleep.c): a connected group of the grains outside runs, the
+ * pinned grains and the general contacts between them, asleep or awake as
+ * a whole. Its dofs outside runs are hub_dofs[dof0 .. dof0 + n_dofs - 1],
+ * its general contacts hub_general[gen0 ..] (sorted by law), its pins
+ * hub_pins[pin0 ..] (run index, pin index pairs). */
+typedef struct grn__hub {
+    size_t dof0, n_dofs, gen0, n_general, pin0, n_pins;
+    int awake;
+} grn__hub;
 
 /* A run: contacts c0..c0+count-1 joining consecutive grains 0..count of a
  * chain, whose dofs are d0 + stride k (+1 in the plane). Axial model
@@ -38,16 +51,16 @@ typedef struct grn__run {
     int uniform;      /* all z0, inverse masses (and planar rest separations) equal */
     double z0, im;    /* the uniform values */
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
+    double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
     /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
      * window lo .. hi (empty when lo > hi), which grows and shrinks with the
      * motion (sleep.c), and the pinned intervals pins[0 .. n_pins-1]
      * (sorted, apart), which touch contacts outside the run and sleep only
-     * with the hub (sleep.c): while the hub sleeps, pins_on is 0, otherwise
-     * n_pins. grn__run_intervals() merges them. */
+     * with their hub (sleep.c). grn__run_intervals() merges the window with
+     * the awake pins. */
     size_t lo, hi;
-    grn__span pins[GRN_RUN_PINS];
-    size_t n_pins, pins_on;
-    double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
+    grn__pin pins[GRN_RUN_PINS];
+    size_t n_pins;
 } grn__run;
 
 /* Append [lo, hi] to the sorted intervals iv[0 .. 2n-1], merged with the
@@ -71,16 +84,19 @@ static inline size_t grn__append_interval(size_t *iv, size_t n, size_t lo, size_
  * placed among the (sorted) pins in one pass. */
 static inline size_t grn__run_intervals(const grn__run *r, size_t iv[2 * GRN_RUN_INTERVALS])
 {
-    size_t n = 0, p = 0;
-    const int window = r->lo <= r->hi;
-    if (window)
-        for (; p < r->pins_on && r->pins[p].lo <= r->lo; p++)
-            n = grn__append_interval(iv, n, r->pins[p].lo, r->pins[p].hi);
-    if (window)
-        n = grn__append_interval(iv, n, r->lo, r->hi);
-    for (; p < r->pins_on; p++)
-        n = grn__append_interval(iv, n, r->pins[p].lo, r->pins[p].hi);
-    return n;
+    size_t n = 0;
+    int window = r->lo <= r->hi;
+    for (size_t p = 0; p < r->n_pins; p++) {
+        const grn__pin *pin = &r->pins[p];
+        if (!pin->awake)
+            continue;
+        if (window && r->lo < pin->lo) {
+            n = grn__append_interval(iv, n, r->lo, r->hi);
+            window = 0;
+        }
+        n = grn__append_interval(iv, n, pin->lo, pin->hi);
+    }
+    return window ? grn__append_interval(iv, n, r->lo, r->hi) : n;
 }
 
 /* A window edge (sleep.c): the contact k0 of run `run` that joins an awake
@@ -174,14 +190,27 @@ struct grn_sim {
     size_t n_flyers, cap_flyers;
     size_t *ranges;       /* awake dof ranges handed to the integrator */
     size_t n_ranges, cap_ranges;
-    int ranges_dirty;
+    int ranges_dirty;     /* the ranges and the three lists below are out of date */
+    size_t *active_runs;  /* runs with an awake grain */
+    size_t n_active_runs;
+    size_t *awake_hubs;   /* hubs awake */
+    size_t n_awake_hubs;
+    size_t *awake_junctions; /* junction grains awake */
+    size_t n_awake_junctions;
+    /* grn__run_intervals() of every run, 2 GRN_RUN_INTERVALS entries and a
+     * count per run: up to date with the lists (the windows of dense
+     * stepping never change) */
+    size_t *run_iv, *run_n_iv;
     grn__edge *edges;     /* the window edges, rebuilt when windows changed */
     size_t n_edges;
     int edges_dirty;
     double sleep_ke;      /* kinetic energy of the sleeping dofs */
-    /* the hub: the dofs outside runs, the pinned grains and the general
-     * contacts between them, asleep together while at rest (sleep.c) */
-    int hub_asleep, hub_checked;
+    /* the hubs: connected groups of the dofs outside runs, the pinned
+     * grains and the general contacts between them, each asleep as a whole
+     * while at rest (sleep.c) */
+    grn__hub *hubs;
+    size_t n_hubs, n_hubs_asleep;
+    size_t *hub_dofs, *hub_general, *hub_pins;
     const double *last_a; /* accelerations of the last force evaluation */
     unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
     unsigned settle_countdown;     /* steps to the next look for sleepers */

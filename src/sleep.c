@@ -37,13 +37,14 @@
  *   displacement stays as it is and its velocity is kept, as dense stepping
  *   leaves them (in free flight it would move by v t).
  *
- * The hub (the grains outside runs, such as a junction, the pinned grains
- * next to them and the general contacts between them) sleeps as a whole:
- * when stepping starts with every hub grain at rest and every hub contact
- * open, the hub is asleep and costs nothing (no ranges, no general
- * contacts); a window reaching a pinned grain wakes all of it, and it then
- * stays awake. At rest with open contacts, dense stepping would leave the
- * hub exactly where it is.
+ * The hubs (hubs.c: connected groups of the grains outside runs, such as a
+ * junction, the pinned grains next to them and the general contacts
+ * between them) sleep one by one, each as a whole: when every grain of a
+ * hub stays where it is under dense stepping (at rest, or its drift rounds
+ * away) and its contacts are open (within ROUNDING_ULPS roundings, as
+ * above), and no window reaches into its pins, the hub is asleep and costs
+ * nothing (no ranges, no general contacts); a window reaching one of its
+ * pinned grains wakes it. Looked at with the windows, after them.
  *
  * Sleeping and dense stepping agree to round-off: a woken grain differs from
  * its densely stepped twin only by the rounding of q + v t against the sum of
@@ -54,6 +55,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hubs.h"
 #include "kernel.h"
 #include "sleep.h"
 
@@ -85,13 +87,15 @@ static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * 
  * group beyond GRN_RUN_PINS intervals. */
 static void pin(grn__run *r, size_t k)
 {
-    const grn__span span = {k > 0 ? k - 1 : 0, k < r->count ? k + 1 : r->count};
-    grn__span *last = r->n_pins > 0 ? &r->pins[r->n_pins - 1] : NULL;
-    if (last && (span.lo <= last->hi + 1 || r->n_pins == GRN_RUN_PINS)) {
-        last->hi = span.hi > last->hi ? span.hi : last->hi;
+    const size_t lo = k > 0 ? k - 1 : 0, hi = k < r->count ? k + 1 : r->count;
+    grn__pin *last = r->n_pins > 0 ? &r->pins[r->n_pins - 1] : NULL;
+    if (last && (lo <= last->hi + 1 || r->n_pins == GRN_RUN_PINS)) {
+        last->hi = hi > last->hi ? hi : last->hi;
         return;
     }
-    r->pins[r->n_pins++] = span;
+    r->pins[r->n_pins].lo = lo;
+    r->pins[r->n_pins].hi = hi;
+    r->n_pins++;
 }
 
 /* Grains that other contacts act on (general contacts, another run) must
@@ -123,12 +127,13 @@ static int setup_pins(grn_sim *s)
         for (size_t k = 0; k <= run->count; k++)
             if (touched[run_dof(run, k)])
                 pin(run, k);
-        run->pins_on = run->n_pins;
     }
     free(cover);
     free(touched);
     return GRN_OK;
 }
+
+static void build_awake_lists(grn_sim *s);
 
 int grn__sleep_setup(grn_sim *s)
 {
@@ -137,9 +142,18 @@ int grn__sleep_setup(grn_sim *s)
     /* at most GRN_RUN_INTERVALS intervals per run, two edges each */
     s->edges = malloc((2 * GRN_RUN_INTERVALS * s->n_runs + 1) * sizeof *s->edges);
     s->edges_dirty = 1;
-    if (!s->t_sleep || !s->asleep || !s->edges)
+    s->active_runs = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
+    s->run_n_iv = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
+    s->run_iv = malloc((s->n_runs ? s->n_runs : 1) * 2 * GRN_RUN_INTERVALS * sizeof(size_t));
+    s->awake_junctions = malloc((s->n_junctions ? s->n_junctions : 1) * sizeof(size_t));
+    if (!s->t_sleep || !s->asleep || !s->edges || !s->active_runs || !s->awake_junctions ||
+        !s->run_n_iv || !s->run_iv || setup_pins(s) != GRN_OK || grn__hubs_setup(s) != GRN_OK)
         return GRN_ENOMEM;
-    return setup_pins(s);
+    s->awake_hubs = malloc((s->n_hubs ? s->n_hubs : 1) * sizeof(size_t));
+    if (!s->awake_hubs)
+        return GRN_ENOMEM;
+    build_awake_lists(s); /* every window full: the intervals of dense stepping */
+    return GRN_OK;
 }
 
 /* ---- helpers -------------------------------------------------------------- */
@@ -330,48 +344,60 @@ static int put_grain_to_sleep(grn_sim *s, const grn__run *r, size_t k)
     return GRN_OK;
 }
 
-static int in_span(const grn__span *p, size_t k) { return k >= p->lo && k <= p->hi; }
+static int in_pin(const grn__pin *p, size_t k) { return k >= p->lo && k <= p->hi; }
 
-/* The pin of run r (awake ones only, or all with all = 1) that holds grain
- * k, or NULL. */
-static const grn__span *pin_holding(const grn__run *r, size_t k, int all)
+/* The pin of run r that holds grain k (an awake one, or any with all = 1),
+ * or NULL. */
+static const grn__pin *pin_holding(const grn__run *r, size_t k, int all)
 {
-    const size_t n = all ? r->n_pins : r->pins_on;
-    for (size_t p = 0; p < n; p++)
-        if (in_span(&r->pins[p], k))
+    for (size_t p = 0; p < r->n_pins; p++)
+        if ((all || r->pins[p].awake) && in_pin(&r->pins[p], k))
             return &r->pins[p];
     return NULL;
 }
 
 static int pinned(const grn__run *r, size_t k) { return pin_holding(r, k, 0) != NULL; }
 
-/* ---- the hub ------------------------------------------------------------------ */
+/* ---- the hubs ----------------------------------------------------------------- */
 
-static void restore_pins(grn_sim *s)
+static grn__pin *hub_pin(grn_sim *s, const grn__hub *hub, size_t k)
 {
-    if (!s->hub_asleep)
-        return;
-    for (size_t r = 0; r < s->n_runs; r++)
-        s->runs[r].pins_on = s->runs[r].n_pins;
-    s->hub_asleep = 0;
+    const size_t *rp = s->hub_pins + 2 * (hub->pin0 + k);
+    return &s->runs[rp[0]].pins[rp[1]];
 }
 
-/* Call fn on every dof of the hub: the dofs outside runs, then the pinned
- * grains' dofs of each run (asleep or not). Stops at the first status other
- * than GRN_OK and returns it. */
-static int for_hub_dofs(grn_sim *s, int (*fn)(grn_sim *, size_t))
+/* Call fn on every dof of hub h: its dofs outside runs, then its pinned
+ * grains' dofs. Stops at the first status other than GRN_OK and returns it. */
+static int for_hub_dofs(grn_sim *s, size_t h, int (*fn)(grn_sim *, size_t))
 {
+    const grn__hub *hub = &s->hubs[h];
     int rc = GRN_OK;
-    for (size_t k = 0; k < s->n_zero_dofs && rc == GRN_OK; k++)
-        rc = fn(s, s->zero_dofs[k]);
-    for (size_t r = 0; r < s->n_runs && rc == GRN_OK; r++) {
-        const grn__run *run = &s->runs[r];
-        for (size_t p = 0; p < run->n_pins && rc == GRN_OK; p++)
-            for (size_t k = run->pins[p].lo; k <= run->pins[p].hi && rc == GRN_OK; k++)
-                for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
-                    rc = fn(s, run_dof(run, k) + c);
+    for (size_t k = 0; k < hub->n_dofs && rc == GRN_OK; k++)
+        rc = fn(s, s->hub_dofs[hub->dof0 + k]);
+    for (size_t p = 0; p < hub->n_pins && rc == GRN_OK; p++) {
+        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
+        const grn__run *run = &s->runs[rp[0]];
+        const grn__pin *pin = &run->pins[rp[1]];
+        for (size_t k = pin->lo; k <= pin->hi && rc == GRN_OK; k++)
+            for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
+                rc = fn(s, run_dof(run, k) + c);
     }
     return rc;
+}
+
+static void set_hub_awake(grn_sim *s, size_t h, int awake)
+{
+    grn__hub *hub = &s->hubs[h];
+    if (hub->awake == awake)
+        return;
+    hub->awake = awake;
+    for (size_t p = 0; p < hub->n_pins; p++)
+        hub_pin(s, hub, p)->awake = awake;
+    if (awake)
+        s->n_hubs_asleep--;
+    else
+        s->n_hubs_asleep++;
+    windows_changed(s);
 }
 
 static int wake_hub_dof(grn_sim *s, size_t d)
@@ -381,34 +407,53 @@ static int wake_hub_dof(grn_sim *s, size_t d)
     return GRN_OK;
 }
 
-static void wake_hub(grn_sim *s)
+static void wake_hub(grn_sim *s, size_t h)
 {
-    for_hub_dofs(s, wake_hub_dof);
-    restore_pins(s);
-    windows_changed(s);
+    for_hub_dofs(s, h, wake_hub_dof);
+    set_hub_awake(s, h, 1);
 }
 
-/* GRN_OK when dof d is at rest, GRN_ESTATE (stop looking) when it moves. */
-static int hub_dof_at_rest(grn_sim *s, size_t d) { return s->v[d] == 0.0 ? GRN_OK : GRN_ESTATE; }
-
-/* Whether the general contacts (all between hub grains) are open. */
-static int general_contacts_open(const grn_sim *s)
+/* GRN_OK when dense stepping leaves dof d where it is (at rest, or its
+ * drift rounds away), GRN_ESTATE (stop looking) when it moves. */
+static int hub_dof_at_rest(grn_sim *s, size_t d)
 {
-    for (size_t g = 0; g < s->n_general; g++) {
-        const size_t c = s->general[g];
+    return s->v[d] == 0.0 || drift_rounds_away(s, d) ? GRN_OK : GRN_ESTATE;
+}
+
+/* The overlap up to which general contact c counts as open for sleeping:
+ * z_open, or ROUNDING_ULPS roundings of its grains' displacements (as
+ * open_overlap() for a run's contact; hub dofs are awake when asked). */
+static double general_open_overlap(const grn_sim *s, size_t c)
+{
+    const size_t grains[2] = {s->ci[c], s->cj[c]};
+    double u = 0.0;
+    for (int e = 0; e < 2; e++)
+        for (unsigned k = 0; k < s->ndof[grains[e]]; k++)
+            u += fabs(s->q[s->dof0[grains[e]] + k]);
+    const double rounding = ROUNDING_ULPS * DBL_EPSILON * u;
+    return rounding > s->z_open[c] ? rounding : s->z_open[c];
+}
+
+/* Whether the general contacts of hub h are open. */
+static int hub_contacts_open(const grn_sim *s, const grn__hub *hub)
+{
+    for (size_t g = 0; g < hub->n_general; g++) {
+        const size_t c = s->hub_general[hub->gen0 + g];
         double z;
         grn__kernel_overlaps(s, c, 1, &z);
-        if (z > s->z_open[c])
+        if (z > s->z_open[c] && z > general_open_overlap(s, c))
             return 0;
     }
     return 1;
 }
 
-/* Whether the grains of pin p of run r keep to themselves: their contacts
- * open, and the contacts to their neighbours open with twice the wake
- * margin. */
-static int pin_apart(const grn_sim *s, const grn__run *r, const grn__span *p)
+/* Whether the grains of pin p of run r keep to themselves: no window
+ * reaches into them, their contacts are open, and the contacts to their
+ * neighbours open with twice the wake margin. */
+static int pin_apart(const grn_sim *s, const grn__run *r, const grn__pin *p)
 {
+    if (r->lo <= r->hi && r->lo <= p->hi && r->hi >= p->lo)
+        return 0;
     for (size_t k = p->lo; k < p->hi; k++)
         if (run_overlap(s, r, k) > open_overlap(s, r, k))
             return 0;
@@ -417,39 +462,29 @@ static int pin_apart(const grn_sim *s, const grn__run *r, const grn__span *p)
     return !(p->hi < r->count && may_close(s, r, p->hi, s->dt, SLEEP_HYSTERESIS));
 }
 
-static int pins_apart(const grn_sim *s, const grn__run *r)
+static int hub_may_sleep(grn_sim *s, size_t h)
 {
-    for (size_t p = 0; p < r->n_pins; p++)
-        if (!pin_apart(s, r, &r->pins[p]))
-            return 0;
-    return 1;
-}
-
-static int hub_may_sleep(grn_sim *s)
-{
-    int any = s->n_zero_dofs > 0;
-    for (size_t r = 0; r < s->n_runs; r++)
-        any |= s->runs[r].n_pins > 0;
-    if (!any || for_hub_dofs(s, hub_dof_at_rest) != GRN_OK || !general_contacts_open(s))
+    const grn__hub *hub = &s->hubs[h];
+    if (for_hub_dofs(s, h, hub_dof_at_rest) != GRN_OK || !hub_contacts_open(s, hub))
         return 0;
-    for (size_t r = 0; r < s->n_runs; r++)
-        if (!pins_apart(s, &s->runs[r]))
+    for (size_t p = 0; p < hub->n_pins; p++) {
+        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
+        if (!pin_apart(s, &s->runs[rp[0]], &s->runs[rp[0]].pins[rp[1]]))
             return 0;
+    }
     return 1;
 }
 
-/* Put the hub to sleep if it is at rest: the pins step aside (pins_on = 0),
- * so that windows, ranges and intervals leave them out. */
-static int settle_hub(grn_sim *s)
+/* Put hub h to sleep if dense stepping would leave it where it is: its pins
+ * step aside (asleep), so that windows, ranges and intervals leave them
+ * out, and the kernel skips its contacts. */
+static int settle_hub(grn_sim *s, size_t h)
 {
-    s->hub_checked = 1;
-    if (!hub_may_sleep(s))
+    if (!hub_may_sleep(s, h))
         return GRN_OK;
-    if (for_hub_dofs(s, put_to_sleep) != GRN_OK)
+    if (for_hub_dofs(s, h, put_to_sleep) != GRN_OK)
         return GRN_ENOMEM; /* not expected: dofs at rest need no flyer entry */
-    for (size_t r = 0; r < s->n_runs; r++)
-        s->runs[r].pins_on = 0;
-    s->hub_asleep = 1;
+    set_hub_awake(s, h, 0);
     return GRN_OK;
 }
 
@@ -457,8 +492,8 @@ static int settle_hub(grn_sim *s)
 
 void grn__sleep_forget(grn_sim *s)
 {
-    restore_pins(s);
-    s->hub_checked = 0;
+    for (size_t h = 0; h < s->n_hubs; h++)
+        set_hub_awake(s, h, 1);
     memset(s->asleep, 0, s->n_dof);
     s->n_flyers = 0;
     s->sleep_ke = 0.0;
@@ -485,8 +520,9 @@ static int awake(const grn__run *r, size_t k)
  * free flight) wake too. */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 {
-    if (s->hub_asleep && pin_holding(r, k, 1))
-        wake_hub(s);
+    const grn__pin *pin = pin_holding(r, k, 1);
+    if (pin && !pin->awake)
+        wake_hub(s, pin->hub);
     size_t lo = k, hi = k;
     if (r->lo <= r->hi) {
         lo = r->lo < k ? r->lo : k;
@@ -587,7 +623,7 @@ static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
  * window stays inside). */
 static void window_off_pins(grn__run *r)
 {
-    const grn__span *p;
+    const grn__pin *p;
     while (r->lo <= r->hi && (p = pin_holding(r, r->lo, 0)) != NULL)
         r->lo = p->hi + 1;
     while (r->lo <= r->hi && (p = pin_holding(r, r->hi, 0)) != NULL) {
@@ -621,11 +657,20 @@ static int settle_run(grn_sim *s, grn__run *r)
 int grn__sleep_settle(grn_sim *s)
 {
     s->settle_countdown = SETTLE_EVERY;
-    if (!s->hub_checked && settle_hub(s) != GRN_OK)
-        return GRN_ENOMEM;
-    for (size_t r = 0; r < s->n_runs; r++)
-        if (settle_run(s, &s->runs[r]) != GRN_OK)
+    /* settling only puts to sleep: with the lists up to date, what is
+     * asleep now stays asleep, and only the listed parts are looked at */
+    const int listed = !s->ranges_dirty;
+    const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
+    const size_t n_hubs = listed ? s->n_awake_hubs : s->n_hubs;
+    for (size_t k = 0; k < n_runs; k++)
+        if (settle_run(s, &s->runs[listed ? s->active_runs[k] : k]) != GRN_OK)
             return GRN_ENOMEM;
+    /* after the windows: a hub sleeps only when no window reaches its pins */
+    for (size_t k = 0; k < n_hubs; k++) {
+        const size_t h = listed ? s->awake_hubs[k] : k;
+        if (s->hubs[h].awake && settle_hub(s, h) != GRN_OK)
+            return GRN_ENOMEM;
+    }
     return GRN_OK;
 }
 
@@ -666,6 +711,27 @@ static int push_range(grn_sim *s, size_t *n, size_t begin, size_t end)
     return GRN_OK;
 }
 
+/* Every run's intervals, the runs with an awake grain, the awake hubs and
+ * junction grains: what the kernel, the settling and the junction tracking
+ * look at while the ranges are up to date, so that a step costs nothing
+ * for a sleeping part of a network. */
+static void build_awake_lists(grn_sim *s)
+{
+    s->n_active_runs = s->n_awake_hubs = s->n_awake_junctions = 0;
+    for (size_t r = 0; r < s->n_runs; r++) {
+        size_t *iv = s->run_iv + 2 * GRN_RUN_INTERVALS * r;
+        s->run_n_iv[r] = grn__run_intervals(&s->runs[r], iv);
+        if (s->run_n_iv[r] > 0)
+            s->active_runs[s->n_active_runs++] = r;
+    }
+    for (size_t h = 0; h < s->n_hubs; h++)
+        if (s->hubs[h].awake)
+            s->awake_hubs[s->n_awake_hubs++] = h;
+    for (size_t k = 0; k < s->n_junctions; k++)
+        if (!s->asleep[s->dof0[s->junctions[k]]])
+            s->awake_junctions[s->n_awake_junctions++] = s->junctions[k];
+}
+
 /* Sorted, merged list of the awake windows and the dofs outside runs. */
 static int build_ranges(grn_sim *s)
 {
@@ -678,9 +744,12 @@ static int build_ranges(grn_sim *s)
                 GRN_OK)
                 return GRN_ENOMEM;
     }
-    for (size_t k = 0; k < s->n_zero_dofs && !s->hub_asleep; k++)
-        if (push_range(s, &n, s->zero_dofs[k], s->zero_dofs[k] + 1) != GRN_OK)
-            return GRN_ENOMEM;
+    for (size_t h = 0; h < s->n_hubs; h++)
+        for (size_t k = 0; k < s->hubs[h].n_dofs && s->hubs[h].awake; k++) {
+            const size_t d = s->hub_dofs[s->hubs[h].dof0 + k];
+            if (push_range(s, &n, d, d + 1) != GRN_OK)
+                return GRN_ENOMEM;
+        }
     qsort(s->ranges, n, 2 * sizeof(size_t), cmp_range);
     size_t m = 0;
     for (size_t k = 0; k < n; k++) {
@@ -694,6 +763,7 @@ static int build_ranges(grn_sim *s)
         m++;
     }
     s->n_ranges = m;
+    build_awake_lists(s);
     s->ranges_dirty = 0;
     return GRN_OK;
 }
@@ -709,7 +779,9 @@ int grn__sleep_ranges(grn_sim *s, size_t *n_ranges, const size_t **ranges)
 
 size_t grn__sleep_awake_count(const grn_sim *s)
 {
-    size_t n = s->hub_asleep ? 0 : s->n_zero_dofs;
+    size_t n = 0;
+    for (size_t h = 0; h < s->n_hubs; h++)
+        n += s->hubs[h].awake ? s->hubs[h].n_dofs : 0;
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
         size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);

@@ -512,6 +512,71 @@ static void test_chain_between_two_junctions_sleeps(void **state)
     grn_network_destroy(net);
 }
 
+static size_t awake_hubs(const grn_sim *sim)
+{
+    size_t n = 0;
+    for (size_t h = 0; h < sim->n_hubs; h++)
+        n += sim->hubs[h].awake != 0;
+    return n;
+}
+
+/* Each junction of a network is a hub of its own: a wave wakes the hubs it
+ * reaches and no other (four 30-grain chains, three junctions, the last
+ * chain struck at its free end: at 90 us the wave has crossed the first
+ * junction and is halfway to the second). */
+static void test_hubs_wake_one_by_one(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(4, 30);
+    grn_sim *sim = make_sim(net, grn_integrator_verlet, 1e-9, 1);
+    assert_int_equal(sim->n_hubs, 3);
+    assert_int_equal(grn_sim_strike_chain(sim, 3, VIMP), GRN_OK);
+    assert_int_equal(grn_sim_advance_to(sim, 40e-6), GRN_OK);
+    assert_int_equal(awake_hubs(sim), 0);
+    assert_int_equal(grn_sim_advance_to(sim, 90e-6), GRN_OK);
+    assert_int_equal(awake_hubs(sim), 1);
+    assert_int_equal(grn_sim_advance_to(sim, 0.3e-3), GRN_OK);
+    assert_int_equal(awake_hubs(sim), 3); /* the junction grains fly off sideways */
+    grn_sim_destroy(sim);
+    network_against_dense(net, 3, GRN_MODEL_AXIAL, 0.3e-3, 3, 3 * 6);
+    grn_network_destroy(net);
+}
+
+/* A hub sleeps again once dense stepping would leave it where it is: the
+ * junction of two 10-grain chains (axial model) displaced by 1 um away from
+ * both its neighbours, with 1e-15 m/s that way (a drift per step far below
+ * a rounding of its displacement), keeps that state exactly, dense and
+ * sleeping; the hub, woken when the state was set, sleeps, and with it
+ * every dof. */
+static void test_still_junction_sleeps(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(2, 10);
+    size_t last;
+    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
+    const size_t junction = last + 1; /* added right after the first chain */
+    const double out[2] = {-(cos(0.5) - 1.0), -sin(0.5)}, len = hypot(out[0], out[1]);
+    const double u[2] = {1e-6 * out[0] / len, 1e-6 * out[1] / len};
+    const double v[2] = {1e-15 * out[0] / len, 1e-15 * out[1] / len};
+    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(grn_sim_set_displacement(sims[k], junction, u), GRN_OK);
+        assert_int_equal(grn_sim_set_velocity(sims[k], junction, v), GRN_OK);
+        assert_int_equal(grn_sim_step(sims[k], 100000), GRN_OK);
+        double uk[2], vk[2];
+        assert_int_equal(grn_sim_displacement(sims[k], junction, uk), GRN_OK);
+        assert_int_equal(grn_sim_velocity(sims[k], junction, vk), GRN_OK);
+        assert_true(uk[0] == u[0] && uk[1] == u[1] && vk[0] == v[0] && vk[1] == v[1]);
+    }
+    assert_int_equal(sims[1]->n_hubs, 1);
+    assert_int_equal(awake_hubs(sims[1]), 0);
+    assert_int_equal(awake_now(sims[1]), 0);
+    for (int k = 0; k < 2; k++)
+        grn_sim_destroy(sims[k]);
+    grn_network_destroy(net);
+}
+
 /* Side chains on the grains 10, 20, 30 and 40 of a 50-grain chain, struck
  * at its free grain 50. In the
  * plane the main chain is one run with four groups of pinned grains in its
@@ -557,6 +622,8 @@ int main(void)
         cmocka_unit_test(test_still_grain_stays_put),
         cmocka_unit_test(test_chain_between_two_junctions_sleeps),
         cmocka_unit_test(test_side_chains_pin_only_their_grains),
+        cmocka_unit_test(test_hubs_wake_one_by_one),
+        cmocka_unit_test(test_still_junction_sleeps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
