@@ -8,9 +8,9 @@
  *   awake   degrees of freedom stepped with sleeping grains
  *   closed  degrees of freedom of grains with at least one closed contact:
  *           overlap above eps^2 (r_i + r_j), the threshold of sleeping grains
- *           (src/sleep.c: a force below eps^3 of any wave's); they feel a
- *           force, so any scheme that agrees with dense stepping to
- *           round-off must step them
+ *           (src/kernel.c: a force below eps^2 times that of any overlap
+ *           above 1e-9 d); they feel a force, so any scheme that agrees
+ *           with dense stepping to round-off must step them
  *
  * and the processor time of the measurement (grn_scene_measure) dense and
  * with sleeping grains. The bound on the speed-up of any such scheme, at the

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # All benchmarks in one go (benchmarks print figures; they are never tests):
 # builds the project in Release and runs bench_chain, bench_sleep,
-# bench_sweep and bench_awake, writing their CSV into OUT (default
-# build-bench/results).
+# bench_sweep, bench_awake and bench_network, writing their CSV into OUT
+# (default build-bench/results).
 # With --peer it also runs the LAMMPS / scipy comparison (bench/peer/run.sh,
 # which installs those tools with apt-get if missing).
 #
@@ -16,7 +16,7 @@ cmake --build "$build" --parallel "$(nproc)" >/dev/null
 mkdir -p "$out"
 echo "machine: $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
 for run in "examples/bench_chain" "examples/bench_sleep --csv" "bench/bench_sweep --csv" \
-    "bench/bench_awake --csv"; do
+    "bench/bench_awake --csv" "bench/bench_network --csv"; do
     program=${run%% *}
     name=$(basename "$program")
     echo "== $name"

@@ -85,7 +85,7 @@ static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * 
 /* Pin grain k of run r and its neighbours; called with k ascending. A
  * group that touches the last pinned interval joins it, and so does every
  * group beyond GRN_RUN_PINS intervals. */
-static void pin(grn__run *r, size_t k)
+static void pin_grain(grn__run *r, size_t k)
 {
     const size_t lo = k > 0 ? k - 1 : 0, hi = k < r->count ? k + 1 : r->count;
     grn__pin *last = r->n_pins > 0 ? &r->pins[r->n_pins - 1] : NULL;
@@ -126,7 +126,7 @@ static int setup_pins(grn_sim *s)
         grn__run *run = &s->runs[r];
         for (size_t k = 0; k <= run->count; k++)
             if (touched[run_dof(run, k)])
-                pin(run, k);
+                pin_grain(run, k);
     }
     free(cover);
     free(touched);

@@ -577,6 +577,71 @@ static void test_still_junction_sleeps(void **state)
     grn_network_destroy(net);
 }
 
+/* Grain g of net displaced by u from rest: dense and sleeping runs of 2000
+ * steps must agree, with g moving (a contact of the hub is closed). */
+static void check_pressed_hub_grain(const grn_network *net, size_t g, const double u[2])
+{
+    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(grn_sim_set_displacement(sims[k], g, u), GRN_OK);
+        assert_int_equal(grn_sim_step(sims[k], 2000), GRN_OK);
+    }
+    double v[2];
+    assert_int_equal(grn_sim_velocity(sims[1], g, v), GRN_OK);
+    assert_true(hypot(v[0], v[1]) > 0.0);
+    assert_true(awake_hubs(sims[1]) == 1);
+    assert_same_state(sims[0], sims[1], 2000.0, 0.0, 0.0);
+    for (int k = 0; k < 2; k++)
+        grn_sim_destroy(sims[k]);
+}
+
+/* A hub at rest sleeps only if its contacts are open: the junction of two
+ * 10-grain chains pressed 1 nm into the first chain's last grain, and that
+ * grain (pinned) pressed 1 nm into the one before it, both at rest, must
+ * move as they do densely. */
+static void test_pressed_hub_stays_awake(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(2, 10);
+    size_t last;
+    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
+    const double into_chain[2] = {-1e-9, 0.0};
+    check_pressed_hub_grain(net, last + 1, into_chain); /* the junction */
+    check_pressed_hub_grain(net, last, into_chain);
+    grn_network_destroy(net);
+}
+
+/* An overlap at the rounding of the displacements counts as open for a
+ * hub as for a chain's contact: the first of two 10-grain chains and the
+ * junction shifted by 1 mm along x (every contact of the chain exactly at
+ * rest), the junction 1e-17 m further, into the chain's last grain (1e-17
+ * m is 45 roundings of the 2 mm the two displacements sum to; its force,
+ * 5e-15 N, moves the grains by 1e-23 m in 2 us). The hub sleeps, and the
+ * state agrees with dense stepping to round-off. */
+static void test_hub_overlap_at_rounding_sleeps(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(2, 10);
+    size_t last;
+    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
+    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
+    const double shift[2] = {-1e-3, 0.0}, junction[2] = {-1e-3 - 1e-17, 0.0};
+    for (int k = 0; k < 2; k++) {
+        for (size_t g = 0; g <= last; g++)
+            assert_int_equal(grn_sim_set_displacement(sims[k], g, shift), GRN_OK);
+        assert_int_equal(grn_sim_set_displacement(sims[k], last + 1, junction), GRN_OK);
+        assert_int_equal(grn_sim_step(sims[k], 2000), GRN_OK);
+    }
+    assert_int_equal(awake_hubs(sims[1]), 0);
+    assert_int_equal(awake_now(sims[1]), 0);
+    assert_same_state(sims[0], sims[1], 2000.0, 0.0, 0.0);
+    for (int k = 0; k < 2; k++)
+        grn_sim_destroy(sims[k]);
+    grn_network_destroy(net);
+}
+
 /* Side chains on the grains 10, 20, 30 and 40 of a 50-grain chain, struck
  * at its free grain 50. In the
  * plane the main chain is one run with four groups of pinned grains in its
@@ -624,6 +689,8 @@ int main(void)
         cmocka_unit_test(test_side_chains_pin_only_their_grains),
         cmocka_unit_test(test_hubs_wake_one_by_one),
         cmocka_unit_test(test_still_junction_sleeps),
+        cmocka_unit_test(test_pressed_hub_stays_awake),
+        cmocka_unit_test(test_hub_overlap_at_rounding_sleeps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
