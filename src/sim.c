@@ -775,13 +775,15 @@ static grn_system sim_system(grn_sim *s)
     return sys;
 }
 
-/* The largest junction displacement so far. While grains sleep only the
- * awake junction grains are looked at: a sleeping one's q does not change
- * (a hub's grains sleep where they stay put; one asleep in free flight in a
- * planar run is brought up to date, and looked at, when it wakes). */
-static void track_junctions(grn_sim *s)
+/* The largest junction displacement so far. After a step, while grains
+ * sleep, only the awake junction grains are looked at (all = 0): a sleeping
+ * one's q is not advanced, and in free flight its distance from its rest
+ * place is largest at an end of the flight: it is looked at again once it
+ * is awake, and, brought up to date, at the end of every stepping call
+ * (all = 1). */
+static void track_junctions(grn_sim *s, int all)
 {
-    const int listed = s->sleeping && !s->ranges_dirty;
+    const int listed = !all && s->sleeping && !s->ranges_dirty;
     const size_t *list = listed ? s->awake_junctions : s->junctions;
     const size_t n = listed ? s->n_awake_junctions : s->n_junctions;
     for (size_t k = 0; k < n; k++) {
@@ -819,7 +821,7 @@ static int ensure_ready(grn_sim *s)
     if (grn__sim_total_energy(s, &s->e_ref) != GRN_OK)
         return out_of_memory(s, "for the energy reference");
     s->junction_max2 = 0.0;
-    track_junctions(s);
+    track_junctions(s, 1);
     s->t_base = s->t;
     s->k_since_base = 0;
     s->check_countdown = s->check_interval;
@@ -887,7 +889,7 @@ static int step_once(grn_sim *s, double h)
         s->t = s->t_base = t;
         s->k_since_base = 0;
     }
-    track_junctions(s);
+    track_junctions(s, 0);
     if (s->sleeping && grn__sleep_after_step(s) != GRN_OK)
         return out_of_memory(s, "putting grains to sleep");
     if (--s->check_countdown == 0) {
@@ -902,8 +904,10 @@ static int step_once(grn_sim *s, double h)
 /* End of a stepping call: sleeping dofs brought up to date, full check. */
 static int finish_call(grn_sim *s, int rc)
 {
-    if (s->sleeping)
+    if (s->sleeping) {
         grn__sleep_sync(s);
+        track_junctions(s, 1);
+    }
     return rc == GRN_OK ? check_state(s, 1) : rc;
 }
 

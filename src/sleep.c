@@ -39,12 +39,16 @@
  *
  * The hubs (hubs.c: connected groups of the grains outside runs, such as a
  * junction, the pinned grains next to them and the general contacts
- * between them) sleep one by one, each as a whole: when every grain of a
- * hub stays where it is under dense stepping (at rest, or its drift rounds
- * away) and its contacts are open (within ROUNDING_ULPS roundings, as
- * above), and no window reaches into its pins, the hub is asleep and costs
- * nothing (no ranges, no general contacts); a window reaching one of its
- * pinned grains wakes it. Looked at with the windows, after them.
+ * between them) sleep one by one, each as a whole: when its contacts are
+ * open (within ROUNDING_ULPS roundings, as above) and none draws closer,
+ * and no window reaches into its pins, its accelerations are zero and stay
+ * zero, so its grains are at rest or in free flight (asleep as chain grains
+ * are, still or flying); the hub then costs nothing (no ranges, no general
+ * contacts), and a window reaching one of its pinned grains wakes it. Its
+ * own contacts are not checked while it sleeps: free flight cannot close
+ * them (a linear overlap in the axial model, the distance of two points in
+ * free flight in the plane: either keeps growing once it grows). Looked at
+ * with the windows, after them.
  *
  * Sleeping and dense stepping agree to round-off: a woken grain differs from
  * its densely stepped twin only by the rounding of q + v t against the sum of
@@ -320,12 +324,18 @@ static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
             wake(s, run_dof(r, k) + c);
 }
 
+/* Room for n more flyers, so that putting n dofs to sleep cannot fail half
+ * way. */
+static int reserve_flyers(grn_sim *s, size_t n)
+{
+    return grn__reserve((void **)&s->flyers, &s->cap_flyers, s->n_flyers + n, sizeof(size_t));
+}
+
 static int put_to_sleep(grn_sim *s, size_t d)
 {
     const int still = drift_rounds_away(s, d);
     if (s->v[d] != 0.0 && !still) {
-        if (grn__reserve((void **)&s->flyers, &s->cap_flyers, s->n_flyers + 1,
-                         sizeof(size_t)) != GRN_OK)
+        if (reserve_flyers(s, 1) != GRN_OK)
             return GRN_ENOMEM;
         s->flyers[s->n_flyers++] = d;
     }
@@ -338,9 +348,10 @@ static int put_to_sleep(grn_sim *s, size_t d)
 
 static int put_grain_to_sleep(grn_sim *s, const grn__run *r, size_t k)
 {
+    if (reserve_flyers(s, r->stride) != GRN_OK)
+        return GRN_ENOMEM;
     for (size_t c = 0; c < r->stride; c++)
-        if (put_to_sleep(s, run_dof(r, k) + c) != GRN_OK)
-            return GRN_ENOMEM;
+        put_to_sleep(s, run_dof(r, k) + c);
     return GRN_OK;
 }
 
@@ -385,6 +396,18 @@ static int for_hub_dofs(grn_sim *s, size_t h, int (*fn)(grn_sim *, size_t))
     return rc;
 }
 
+static size_t hub_dof_count(const grn_sim *s, size_t h)
+{
+    const grn__hub *hub = &s->hubs[h];
+    size_t n = hub->n_dofs;
+    for (size_t p = 0; p < hub->n_pins; p++) {
+        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
+        const grn__pin *pin = &s->runs[rp[0]].pins[rp[1]];
+        n += s->runs[rp[0]].stride * (pin->hi - pin->lo + 1);
+    }
+    return n;
+}
+
 static void set_hub_awake(grn_sim *s, size_t h, int awake)
 {
     grn__hub *hub = &s->hubs[h];
@@ -413,13 +436,6 @@ static void wake_hub(grn_sim *s, size_t h)
     set_hub_awake(s, h, 1);
 }
 
-/* GRN_OK when dense stepping leaves dof d where it is (at rest, or its
- * drift rounds away), GRN_ESTATE (stop looking) when it moves. */
-static int hub_dof_at_rest(grn_sim *s, size_t d)
-{
-    return s->v[d] == 0.0 || drift_rounds_away(s, d) ? GRN_OK : GRN_ESTATE;
-}
-
 /* The overlap up to which general contact c counts as open for sleeping:
  * z_open, or ROUNDING_ULPS roundings of its grains' displacements (as
  * open_overlap() for a run's contact; hub dofs are awake when asked). */
@@ -434,38 +450,83 @@ static double general_open_overlap(const grn_sim *s, size_t c)
     return rounding > s->z_open[c] ? rounding : s->z_open[c];
 }
 
-/* Whether the general contacts of hub h are open. */
-static int hub_contacts_open(const grn_sim *s, const grn__hub *hub)
+/* Whether the grains of general contact c draw closer now (hub dofs are
+ * awake when asked): the rate of its overlap, sum_m w_m v_m in the axial
+ * model, -(s + u).(v_j - v_i) / |s + u| in the plane, is positive. */
+static int general_approaching(const grn_sim *s, size_t c)
+{
+    if (s->model == GRN_MODEL_AXIAL) {
+        double rate = 0.0;
+        for (int m = 0; m < 4; m++)
+            rate += s->gcoef[4 * c + m] * drift_velocity(s, s->gdof[4 * c + m]);
+        return !(rate <= 0.0);
+    }
+    const size_t di = s->dof0[s->ci[c]], dj = s->dof0[s->cj[c]];
+    double dot = 0.0;
+    for (int k = 0; k < 2; k++) {
+        const double rest = s->rest_len[c] * s->normal[2 * c + k];
+        dot += (rest + s->q[dj + k] - s->q[di + k]) *
+               (drift_velocity(s, dj + k) - drift_velocity(s, di + k));
+    }
+    return !(dot >= 0.0);
+}
+
+/* Whether the general contacts of hub h are open and stay open while its
+ * grains fly freely: not drawing closer (a linear overlap in the axial
+ * model, the distance of two points in free flight in the plane: either
+ * keeps growing once it grows). */
+static int hub_contacts_apart(const grn_sim *s, const grn__hub *hub)
 {
     for (size_t g = 0; g < hub->n_general; g++) {
         const size_t c = s->hub_general[hub->gen0 + g];
         double z;
         grn__kernel_overlaps(s, c, 1, &z);
-        if (z > s->z_open[c] && z > general_open_overlap(s, c))
+        if ((z > s->z_open[c] && z > general_open_overlap(s, c)) || general_approaching(s, c))
             return 0;
     }
     return 1;
 }
 
+static int awake(const grn__run *r, size_t k)
+{
+    return (k >= r->lo && k <= r->hi) || pinned(r, k);
+}
+
+/* Whether contact k of run r, between a pin and its neighbour `other` (a
+ * grain of the run outside the pin), lets the pin sleep: an awake neighbour
+ * is checked at every step (a window edge), so the contact must be open by
+ * twice the wake margin; a sleeping one is not, so the contact must be
+ * open and not closing. */
+static int pin_side_apart(const grn_sim *s, const grn__run *r, size_t k, size_t other)
+{
+    if (awake(r, other))
+        return !may_close(s, r, k, s->dt, SLEEP_HYSTERESIS);
+    return !(run_overlap(s, r, k) > open_overlap(s, r, k)) && !approaching(s, r, k);
+}
+
 /* Whether the grains of pin p of run r keep to themselves: no window
- * reaches into them, their contacts are open, and the contacts to their
- * neighbours open with twice the wake margin. */
+ * reaches into them, their contacts are open and do not close, and so are
+ * the contacts to their neighbours (pin_side_apart()). */
 static int pin_apart(const grn_sim *s, const grn__run *r, const grn__pin *p)
 {
     if (r->lo <= r->hi && r->lo <= p->hi && r->hi >= p->lo)
         return 0;
     for (size_t k = p->lo; k < p->hi; k++)
-        if (run_overlap(s, r, k) > open_overlap(s, r, k))
+        if (run_overlap(s, r, k) > open_overlap(s, r, k) || approaching(s, r, k))
             return 0;
-    if (p->lo > 0 && may_close(s, r, p->lo - 1, s->dt, SLEEP_HYSTERESIS))
+    if (p->lo > 0 && !pin_side_apart(s, r, p->lo - 1, p->lo - 1))
         return 0;
-    return !(p->hi < r->count && may_close(s, r, p->hi, s->dt, SLEEP_HYSTERESIS));
+    return !(p->hi < r->count && !pin_side_apart(s, r, p->hi, p->hi + 1));
 }
 
+/* A hub may sleep, at rest or in free flight, when its contacts are open
+ * and stay open: then its accelerations are zero and stay zero, and dense
+ * stepping would move its grains along straight lines (or leave them where
+ * they are). */
 static int hub_may_sleep(grn_sim *s, size_t h)
 {
     const grn__hub *hub = &s->hubs[h];
-    if (for_hub_dofs(s, h, hub_dof_at_rest) != GRN_OK || !hub_contacts_open(s, hub))
+    if (!hub_contacts_apart(s, hub))
         return 0;
     for (size_t p = 0; p < hub->n_pins; p++) {
         const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
@@ -475,15 +536,16 @@ static int hub_may_sleep(grn_sim *s, size_t h)
     return 1;
 }
 
-/* Put hub h to sleep if dense stepping would leave it where it is: its pins
- * step aside (asleep), so that windows, ranges and intervals leave them
- * out, and the kernel skips its contacts. */
+/* Put hub h to sleep if it may: its pins step aside (asleep), so that
+ * windows, ranges and intervals leave them out, and the kernel skips its
+ * contacts. */
 static int settle_hub(grn_sim *s, size_t h)
 {
     if (!hub_may_sleep(s, h))
         return GRN_OK;
-    if (for_hub_dofs(s, h, put_to_sleep) != GRN_OK)
-        return GRN_ENOMEM; /* not expected: dofs at rest need no flyer entry */
+    if (reserve_flyers(s, hub_dof_count(s, h)) != GRN_OK)
+        return GRN_ENOMEM;
+    for_hub_dofs(s, h, put_to_sleep); /* cannot fail: the flyers have room */
     set_hub_awake(s, h, 0);
     return GRN_OK;
 }
@@ -508,11 +570,6 @@ void grn__sleep_wake_all(grn_sim *s)
 {
     grn__sleep_sync(s);
     grn__sleep_forget(s);
-}
-
-static int awake(const grn__run *r, size_t k)
-{
-    return (k >= r->lo && k <= r->hi) || pinned(r, k);
 }
 
 /* Wake grain k of run r and let the window cover it: the window becomes the

@@ -462,8 +462,8 @@ static grn_network *make_comb(size_t n, const size_t *at, size_t n_at, size_t n_
 }
 
 /* Chain `struck` of net struck, stepped to t_end with velocity Verlet in `calls`
- * calls, dense and sleeping: no more than max_awake dofs awake at t_end, no
- * late wake, and the states as close as those of a dense
+ * calls, dense and sleeping: no more than max_awake dofs awake at the end
+ * of any call, no late wake, and the states as close as those of a dense
  * run whose striker starts one coordinate rounding away (collisions at the
  * junctions amplify roundings: check_y_scenes()). */
 static void network_against_dense(const grn_network *net, size_t struck, grn_model model,
@@ -484,11 +484,12 @@ static void network_against_dense(const grn_network *net, size_t struck, grn_mod
     const double extent = (double)n * TU_DIAMETER;
     const double nudge[2] = {DBL_EPSILON * extent * axis[0], DBL_EPSILON * extent * axis[1]};
     assert_int_equal(grn_sim_set_displacement(nudged, striker, nudge), GRN_OK);
-    for (int c = 1; c <= calls; c++)
+    for (int c = 1; c <= calls; c++) {
         for (int k = 0; k < 3; k++)
             assert_int_equal(grn_sim_advance_to(sims[k], t_end * c / calls), GRN_OK);
-    if (awake_now(sleepy) > max_awake)
-        fail_msg("%zu dofs awake at the end", awake_now(sleepy));
+        if (awake_now(sleepy) > max_awake)
+            fail_msg("%zu dofs awake at %g s", awake_now(sleepy), t_end * c / calls);
+    }
     double dv_nudge, du_nudge;
     state_difference(dense, nudged, &dv_nudge, &du_nudge);
     assert_same_state(dense, sleepy, t_end / dt, dv_nudge, du_nudge);
@@ -499,11 +500,12 @@ static void network_against_dense(const grn_network *net, size_t struck, grn_mod
 }
 
 /* A wave through two junctions (axial model; the last chain struck at its
- * free end) and off the first chain's free end by 0.2 ms. The hub stays
- * awake once woken: the two junction grains (2 dofs each) and the pinned
- * pairs of grains at both ends of the middle chain and at one end of the
- * others, 12 dofs; the grains between the middle chain's pins sleep (with
- * one pinned interval per run, all 30 of them stayed awake: 38 dofs). */
+ * free end) and off the first chain's free end by 0.2 ms: no more than the
+ * wave's grains are awake at any of ten looks, since the middle chain's
+ * grains between its pinned ends sleep and each junction's hub sleeps in
+ * free flight once the wave has kicked it out of line (with one pinned
+ * interval per run, all 30 grains of the middle chain were awake while the
+ * wave crossed it: up to 42 dofs). */
 static void test_chain_between_two_junctions_sleeps(void **state)
 {
     (void)state;
@@ -520,25 +522,40 @@ static size_t awake_hubs(const grn_sim *sim)
     return n;
 }
 
+static double grain_speed(const grn_sim *sim, size_t g)
+{
+    double v[2];
+    assert_int_equal(grn_sim_velocity(sim, g, v), GRN_OK);
+    return hypot(v[0], v[1]);
+}
+
 /* Each junction of a network is a hub of its own: a wave wakes the hubs it
- * reaches and no other (four 30-grain chains, three junctions, the last
- * chain struck at its free end: at 90 us the wave has crossed the first
- * junction and is halfway to the second). */
+ * reaches and no other, and a junction it has kicked out of line sleeps in
+ * free flight once its contacts part (four 30-grain chains, three
+ * junctions, the last chain struck at its free end: at 90 us the wave has
+ * crossed the third junction and is halfway to the second; by 0.3 ms it has
+ * left the network and every grain sleeps). */
 static void test_hubs_wake_one_by_one(void **state)
 {
     (void)state;
     grn_network *net = make_zigzag(4, 30);
     grn_sim *sim = make_sim(net, grn_integrator_verlet, 1e-9, 1);
     assert_int_equal(sim->n_hubs, 3);
+    size_t junction[3];
+    for (size_t c = 0; c < 3; c++) {
+        assert_int_equal(grn_chain_grain(net, c, 30, &junction[c]), GRN_OK);
+        junction[c]++; /* added right after chain c */
+    }
     assert_int_equal(grn_sim_strike_chain(sim, 3, VIMP), GRN_OK);
     assert_int_equal(grn_sim_advance_to(sim, 40e-6), GRN_OK);
     assert_int_equal(awake_hubs(sim), 0);
     assert_int_equal(grn_sim_advance_to(sim, 90e-6), GRN_OK);
-    assert_int_equal(awake_hubs(sim), 1);
-    assert_int_equal(grn_sim_advance_to(sim, 0.3e-3), GRN_OK);
-    assert_int_equal(awake_hubs(sim), 3); /* the junction grains fly off sideways */
+    assert_true(grain_speed(sim, junction[2]) > 0.01);
+    assert_true(grain_speed(sim, junction[0]) == 0.0 && grain_speed(sim, junction[1]) == 0.0);
+    assert_int_equal(awake_hubs(sim), 0);
+    assert_true(awake_now(sim) <= 12); /* the wave alone */
     grn_sim_destroy(sim);
-    network_against_dense(net, 3, GRN_MODEL_AXIAL, 0.3e-3, 3, 3 * 6);
+    network_against_dense(net, 3, GRN_MODEL_AXIAL, 0.3e-3, 3, 12);
     grn_network_destroy(net);
 }
 
@@ -642,16 +659,42 @@ static void test_hub_overlap_at_rounding_sleeps(void **state)
     grn_network_destroy(net);
 }
 
+/* A hub in free flight sleeps only if its contacts part: the junction of
+ * two 10-grain chains (axial model) 1 um away from both neighbours,
+ * flying back at 1 cm/s, hits them after 0.1 ms. Dense and sleeping must
+ * agree at 0.2 ms, the collision included (its hub may sleep only if no
+ * contact of it closes: there is no per-step check of its contacts). */
+static void test_flying_junction_comes_back(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(2, 10);
+    size_t last;
+    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
+    const double out[2] = {-(cos(0.5) - 1.0), -sin(0.5)}, len = hypot(out[0], out[1]);
+    const double u[2] = {1e-6 * out[0] / len, 1e-6 * out[1] / len};
+    const double v[2] = {-1e-2 * out[0] / len, -1e-2 * out[1] / len};
+    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(grn_sim_set_displacement(sims[k], last + 1, u), GRN_OK);
+        assert_int_equal(grn_sim_set_velocity(sims[k], last + 1, v), GRN_OK);
+        assert_int_equal(grn_sim_advance_to(sims[k], 0.2e-3), GRN_OK);
+    }
+    assert_true(grain_speed(sims[0], last) > 1e-4); /* the collision came (4e-4 m/s) */
+    assert_same_state(sims[0], sims[1], 2e5, 0.0, 0.0);
+    for (int k = 0; k < 2; k++)
+        grn_sim_destroy(sims[k]);
+    grn_network_destroy(net);
+}
+
 /* Side chains on the grains 10, 20, 30 and 40 of a 50-grain chain, struck
  * at its free grain 50. In the
  * plane the main chain is one run with four groups of pinned grains in its
  * middle: three pinned intervals, the last two groups joined (grains 29 to
  * 41); in the axial model each attachment is a junction and the main chain
- * splits into runs pinned at their ends. Either way the grains the wave has
- * left sleep: at 0.12 ms, when it has left the main chain, 54 dofs are awake
- * in the plane (pins and the side chains' waves) and 27 in the axial model;
- * with one pinned interval per run the main chain's grains 8 to 41 would
- * stay awake (68 dofs in the plane, 34 axially) besides. */
+ * splits into runs pinned at their ends. Against dense stepping in both
+ * models; at most 70 dofs are awake in the plane (the side chains' waves
+ * and the pins), 35 in the axial model. */
 static void test_side_chains_pin_only_their_grains(void **state)
 {
     (void)state;
@@ -667,8 +710,8 @@ static void test_side_chains_pin_only_their_grains(void **state)
         assert_int_equal(main_run->pins[p].hi, want[p][1]);
     }
     grn_sim_destroy(sim);
-    network_against_dense(net, 0, GRN_MODEL_PLANAR, 0.12e-3, 6, 60);
-    network_against_dense(net, 0, GRN_MODEL_AXIAL, 0.12e-3, 6, 32);
+    network_against_dense(net, 0, GRN_MODEL_PLANAR, 0.12e-3, 6, 72);
+    network_against_dense(net, 0, GRN_MODEL_AXIAL, 0.12e-3, 6, 36);
     grn_network_destroy(net);
 }
 
@@ -691,6 +734,7 @@ int main(void)
         cmocka_unit_test(test_still_junction_sleeps),
         cmocka_unit_test(test_pressed_hub_stays_awake),
         cmocka_unit_test(test_hub_overlap_at_rounding_sleeps),
+        cmocka_unit_test(test_flying_junction_comes_back),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -59,8 +59,8 @@ typedef struct grn_sim_options {
      * 1 (default): chain grains at rest or in free flight whose contacts are
      * open cost nothing per step and wake before a neighbour touches them,
      * in either model; each junction (grains outside chains) sleeps with
-     * its chain neighbours while they stay where they are, and wakes when a
-     * wave comes near it.
+     * its chain neighbours while their contacts are open and parting (at
+     * rest or in free flight), and wakes when a wave comes near it.
      * Overlaps and speeds at the level of the rounding of the displacements
      * (what a wave leaves behind it) count as open and at rest.
      * Results agree with dense stepping to round-off.
