@@ -31,7 +31,10 @@
  * The very last line prices a scheme that stepped only the closed-contact
  * dofs, in one contiguous window, with the library's per-step costs: for
  * each run, right after it, a compressed chain of that many grains, all
- * awake, for as many steps.
+ * awake, for as many steps. The next prices the shortest step there is, a
+ * compressed 2-grain chain stepped densely (one contact, every per-step
+ * cost: its kick, drift, overlap, square root, force and kick depend on
+ * one another), against the time per sleeping step a speed-up of 5 allows.
  * After them, the dense cost of the 60 degree runs with subnormal results
  * flushed to zero (x86 only, MXCSR FTZ and DAZ, set for that timing alone):
  * ahead of a wave the displacements decay faster than exponentially through
@@ -418,6 +421,17 @@ int main(int argc, char **argv)
                "that many grains, the library's per-step costs included): %.4f s, bound %.2f on "
                "the speed-up\n",
                packed_s, cpu_dense / packed_s);
+    /* the shortest step the library takes, against what 5x allows */
+    const double floor_ns = 2.0 * chain_cost(2, 1e-4, 0), budget_ns = 1e9 * cpu_dense / 5.0 / steps;
+    if (csv)
+        printf("# shortest step (2-grain chain, one closed contact): %.1f ns; 5x allows %.1f ns "
+               "per sleeping step\n",
+               floor_ns, budget_ns);
+    else
+        printf("the shortest step, a compressed 2-grain chain (one closed contact, every per-step "
+               "cost of the library): %.1f ns; a speed-up of 5 allows %.1f ns per sleeping step "
+               "for the whole awake set\n",
+               floor_ns, budget_ns);
     double plain_s, flushed_s;
     dense_flushed(&plain_s, &flushed_s);
     if (flushed_s > 0.0 && csv)
