@@ -559,6 +559,27 @@ static void test_hubs_wake_one_by_one(void **state)
     grn_network_destroy(net);
 }
 
+/* The junction of two 10-grain chains (make_zigzag(2, 10): grain 10) set
+ * off by u_out from its rest place along the bisector that takes it away
+ * from both neighbours, with v_out that way (u and v receive the vectors),
+ * then stepped to t_end, dense (sims[0]) and sleeping (sims[1]). */
+static void run_junction_off_line(const grn_network *net, double u_out, double v_out,
+                                  double t_end, grn_sim *sims[2], double u[2], double v[2])
+{
+    const size_t junction = 10; /* added right after the first chain */
+    const double out[2] = {-(cos(0.5) - 1.0), -sin(0.5)}, len = hypot(out[0], out[1]);
+    for (int k = 0; k < 2; k++) {
+        u[k] = u_out * out[k] / len;
+        v[k] = v_out * out[k] / len;
+    }
+    for (int k = 0; k < 2; k++) {
+        sims[k] = make_sim(net, grn_integrator_verlet, 1e-9, k);
+        assert_int_equal(grn_sim_set_displacement(sims[k], junction, u), GRN_OK);
+        assert_int_equal(grn_sim_set_velocity(sims[k], junction, v), GRN_OK);
+        assert_int_equal(grn_sim_advance_to(sims[k], t_end), GRN_OK);
+    }
+}
+
 /* A hub sleeps again once dense stepping would leave it where it is: the
  * junction of two 10-grain chains (axial model) displaced by 1 um away from
  * both its neighbours, with 1e-15 m/s that way (a drift per step far below
@@ -569,21 +590,13 @@ static void test_still_junction_sleeps(void **state)
 {
     (void)state;
     grn_network *net = make_zigzag(2, 10);
-    size_t last;
-    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
-    const size_t junction = last + 1; /* added right after the first chain */
-    const double out[2] = {-(cos(0.5) - 1.0), -sin(0.5)}, len = hypot(out[0], out[1]);
-    const double u[2] = {1e-6 * out[0] / len, 1e-6 * out[1] / len};
-    const double v[2] = {1e-15 * out[0] / len, 1e-15 * out[1] / len};
-    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
-                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
+    grn_sim *sims[2];
+    double u[2], v[2];
+    run_junction_off_line(net, 1e-6, 1e-15, 1e-4, sims, u, v);
     for (int k = 0; k < 2; k++) {
-        assert_int_equal(grn_sim_set_displacement(sims[k], junction, u), GRN_OK);
-        assert_int_equal(grn_sim_set_velocity(sims[k], junction, v), GRN_OK);
-        assert_int_equal(grn_sim_step(sims[k], 100000), GRN_OK);
         double uk[2], vk[2];
-        assert_int_equal(grn_sim_displacement(sims[k], junction, uk), GRN_OK);
-        assert_int_equal(grn_sim_velocity(sims[k], junction, vk), GRN_OK);
+        assert_int_equal(grn_sim_displacement(sims[k], 10, uk), GRN_OK);
+        assert_int_equal(grn_sim_velocity(sims[k], 10, vk), GRN_OK);
         assert_true(uk[0] == u[0] && uk[1] == u[1] && vk[0] == v[0] && vk[1] == v[1]);
     }
     assert_int_equal(sims[1]->n_hubs, 1);
@@ -668,19 +681,10 @@ static void test_flying_junction_comes_back(void **state)
 {
     (void)state;
     grn_network *net = make_zigzag(2, 10);
-    size_t last;
-    assert_int_equal(grn_chain_grain(net, 0, 10, &last), GRN_OK);
-    const double out[2] = {-(cos(0.5) - 1.0), -sin(0.5)}, len = hypot(out[0], out[1]);
-    const double u[2] = {1e-6 * out[0] / len, 1e-6 * out[1] / len};
-    const double v[2] = {-1e-2 * out[0] / len, -1e-2 * out[1] / len};
-    grn_sim *sims[2] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
-                        make_sim(net, grn_integrator_verlet, 1e-9, 1)};
-    for (int k = 0; k < 2; k++) {
-        assert_int_equal(grn_sim_set_displacement(sims[k], last + 1, u), GRN_OK);
-        assert_int_equal(grn_sim_set_velocity(sims[k], last + 1, v), GRN_OK);
-        assert_int_equal(grn_sim_advance_to(sims[k], 0.2e-3), GRN_OK);
-    }
-    assert_true(grain_speed(sims[0], last) > 1e-4); /* the collision came (4e-4 m/s) */
+    grn_sim *sims[2];
+    double u[2], v[2];
+    run_junction_off_line(net, 1e-6, -1e-2, 0.2e-3, sims, u, v);
+    assert_true(grain_speed(sims[0], 9) > 1e-4); /* the collision came (4e-4 m/s) */
     assert_same_state(sims[0], sims[1], 2e5, 0.0, 0.0);
     for (int k = 0; k < 2; k++)
         grn_sim_destroy(sims[k]);
