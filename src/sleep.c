@@ -622,14 +622,39 @@ static void build_edges(grn_sim *s)
     s->edges_dirty = 0;
 }
 
+/* may_close() with factor 1 for the contact of edge e of an axial run,
+ * whose awake and sleeping sides are known: the same arithmetic, in the
+ * same order, without the tests for the stride and for which side sleeps
+ * (the sleeping side's acceleration counts as 0, as in grain_accel(), and
+ * adding 0 is exact). */
+static GRN_ALWAYS_INLINE int axial_edge_may_close(const grn_sim *s, const grn__run *r,
+                                                  const grn__edge *e, double h)
+{
+    const size_t d = r->d0 + e->k0, sleeper = e->dir > 0 ? d : d + 1;
+    const size_t woke = e->dir > 0 ? d + 1 : d;
+    const double q_sleeper = position_now(s, sleeper);
+    const double q_lo = e->dir > 0 ? q_sleeper : s->q[d];
+    const double q_hi = e->dir > 0 ? s->q[d + 1] : q_sleeper;
+    const double z = run_z0(s, r, e->k0) + q_lo - q_hi;
+    const double a_woke = s->last_a ? fabs(s->last_a[woke]) : 0.0;
+    const double margin = WAKE_SPEED_FACTOR * h * (fabs(s->v[d]) + fabs(s->v[d + 1])) +
+                          WAKE_ACCEL_FACTOR * h * h * a_woke;
+    const double reach = z + margin;
+    return reach > r->z_open && reach > open_overlap(s, r, e->k0);
+}
+
 /* Wake one sleeping neighbour of an awake interval that a step of h may
- * reach; 1 if one woke (the edges are then out of date). */
+ * reach; 1 if one woke (the edges are then out of date). Velocity Verlet
+ * on the axial model (one contact of reach) takes axial_edge_may_close(). */
 static int wake_one(grn_sim *s, double h)
 {
     for (size_t k = 0; k < s->n_edges; k++) {
         const grn__edge *e = &s->edges[k];
         grn__run *r = &s->runs[e->run];
-        if (reach_may_close(s, r, e->k0, e->dir, h, 1.0)) {
+        const int may = r->stride == 1 && s->reach == 1
+                            ? axial_edge_may_close(s, r, e, h)
+                            : reach_may_close(s, r, e->k0, e->dir, h, 1.0);
+        if (may) {
             wake_behind(s, r, e->k0, e->dir > 0 ? e->k0 : e->k0 + 1);
             return 1;
         }
