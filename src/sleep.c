@@ -536,6 +536,13 @@ static int hub_may_sleep(grn_sim *s, size_t h)
     return 1;
 }
 
+/* A grain shared by two runs is pinned in both: its dofs are visited twice
+ * and go to sleep once. */
+static int put_hub_dof_to_sleep(grn_sim *s, size_t d)
+{
+    return s->asleep[d] ? GRN_OK : put_to_sleep(s, d);
+}
+
 /* Put hub h to sleep if it may: its pins step aside (asleep), so that
  * windows, ranges and intervals leave them out, and the kernel skips its
  * contacts. */
@@ -545,7 +552,7 @@ static int settle_hub(grn_sim *s, size_t h)
         return GRN_OK;
     if (reserve_flyers(s, hub_dof_count(s, h)) != GRN_OK)
         return GRN_ENOMEM;
-    for_hub_dofs(s, h, put_to_sleep); /* cannot fail: the flyers have room */
+    for_hub_dofs(s, h, put_hub_dof_to_sleep); /* cannot fail: the flyers have room */
     set_hub_awake(s, h, 0);
     return GRN_OK;
 }

@@ -691,6 +691,58 @@ static void test_flying_junction_comes_back(void **state)
     grn_network_destroy(net);
 }
 
+/* Two runs that share a grain: a 29-grain chain whose last grain is
+ * joined to a 30th by a stiffer contact (2 k, another law, so another run
+ * starting at the shared grain 28). A wave from grain 0 throws the end
+ * grains off; the hub of grains 27-29 (pinned in both runs) sleeps in
+ * flight, and the shared grain must go to sleep once (visited twice, it was
+ * listed twice among the flyers and its kinetic energy counted twice).
+ * Energy error as dense stepping's; the state as close to it as a dense
+ * run with grain 15 displaced by one rounding of the coordinates (the
+ * reflected wave opens and closes gaps there, which amplifies roundings:
+ * 6e-11 m/s from that one, 3e-13 from the same at grain 0). */
+static void test_shared_grain_sleeps_once(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 29;
+    assert_int_equal(grn_chain_add(net, &spec, NULL), GRN_OK);
+    const double pos[2] = {30.0 * spec.diameter, 0.0}, axis[2] = {1.0, 0.0};
+    size_t end;
+    assert_int_equal(grn_network_add_grain(net, spec.mass, 0.5 * spec.diameter, pos, axis, &end),
+                     GRN_OK);
+    const grn_force_law stiff = {grn_force_hertz, {2.0 * GRN_PAPER_HERTZ_K, 0.0, 0.0, 0.0}};
+    assert_int_equal(grn_network_add_contact(net, end - 1, end, &stiff, NULL), GRN_OK);
+    grn_sim *sims[3] = {make_sim(net, grn_integrator_verlet, 1e-9, 0),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 1),
+                        make_sim(net, grn_integrator_verlet, 1e-9, 0)};
+    const double v0[2] = {VIMP, 0.0}, nudge[2] = {DBL_EPSILON * 30.0 * spec.diameter, 0.0};
+    assert_int_equal(grn_sim_set_displacement(sims[2], 15, nudge), GRN_OK);
+    double e[3];
+    for (int k = 0; k < 3; k++) {
+        assert_int_equal(grn_sim_set_velocity(sims[k], 0, v0), GRN_OK);
+        assert_int_equal(grn_sim_advance_to(sims[k], 0.2e-3), GRN_OK);
+        assert_int_equal(grn_probe_energy_error(sims[k], &e[k]), GRN_OK);
+    }
+    assert_int_equal(sims[1]->n_runs, 2);
+    assert_int_equal(sims[1]->n_hubs, 1);
+    assert_int_equal(awake_hubs(sims[1]), 0);
+    size_t listed = 0;
+    for (size_t k = 0; k < sims[1]->n_flyers; k++)
+        listed += sims[1]->flyers[k] == sims[1]->dof0[end - 1];
+    assert_int_equal(listed, 1);
+    assert_true(grain_speed(sims[0], end) > 0.5 * VIMP); /* thrown off */
+    assert_true(fabs(e[0] - e[1]) <= 1e-12);
+    double dv_nudge, du_nudge;
+    state_difference(sims[0], sims[2], &dv_nudge, &du_nudge);
+    assert_same_state(sims[0], sims[1], 2e5, dv_nudge, du_nudge);
+    for (int k = 0; k < 3; k++)
+        grn_sim_destroy(sims[k]);
+    grn_network_destroy(net);
+}
+
 /* Side chains on the grains 10, 20, 30 and 40 of a 50-grain chain, struck
  * at its free grain 50. In the
  * plane the main chain is one run with four groups of pinned grains in its
@@ -739,6 +791,7 @@ int main(void)
         cmocka_unit_test(test_pressed_hub_stays_awake),
         cmocka_unit_test(test_hub_overlap_at_rounding_sleeps),
         cmocka_unit_test(test_flying_junction_comes_back),
+        cmocka_unit_test(test_shared_grain_sleeps_once),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
