@@ -72,22 +72,22 @@ static void number_hubs(grn_sim *s, const size_t *grain_of, size_t *parent, size
         }
 }
 
-/* The hub of dof d (a dof outside runs). */
-static size_t dof_hub(size_t *parent, const size_t *grain_of, const size_t *hub_of, size_t d)
+/* The hub of hub grain g. */
+static size_t grain_hub(size_t *parent, const size_t *hub_of, size_t g)
 {
-    return hub_of[find_root(parent, grain_of[d])];
+    return hub_of[find_root(parent, g)];
 }
 
 static void fill_hubs(grn_sim *s, const size_t *grain_of, size_t *parent, const size_t *hub_of)
 {
     for (size_t d = 0; d < s->n_zero_dofs; d++)
-        s->hubs[dof_hub(parent, grain_of, hub_of, s->zero_dofs[d])].n_dofs++;
+        s->hubs[grain_hub(parent, hub_of, grain_of[s->zero_dofs[d]])].n_dofs++;
     for (size_t g = 0; g < s->n_general; g++)
-        s->hubs[hub_of[find_root(parent, s->ci[s->general[g]])]].n_general++;
+        s->hubs[grain_hub(parent, hub_of, s->ci[s->general[g]])].n_general++;
     for (size_t r = 0; r < s->n_runs; r++)
         for (size_t p = 0; p < s->runs[r].n_pins; p++) {
             grn__pin *pin = &s->runs[r].pins[p];
-            pin->hub = hub_of[find_root(parent, pin_grain(s, grain_of, r, pin->lo))];
+            pin->hub = grain_hub(parent, hub_of, pin_grain(s, grain_of, r, pin->lo));
             pin->awake = 1;
             s->hubs[pin->hub].n_pins++;
         }
@@ -100,11 +100,11 @@ static void fill_hubs(grn_sim *s, const size_t *grain_of, size_t *parent, const 
         hub->awake = 1;
     }
     for (size_t d = 0; d < s->n_zero_dofs; d++) {
-        grn__hub *hub = &s->hubs[dof_hub(parent, grain_of, hub_of, s->zero_dofs[d])];
+        grn__hub *hub = &s->hubs[grain_hub(parent, hub_of, grain_of[s->zero_dofs[d]])];
         s->hub_dofs[hub->dof0 + hub->n_dofs++] = s->zero_dofs[d];
     }
     for (size_t g = 0; g < s->n_general; g++) {
-        grn__hub *hub = &s->hubs[hub_of[find_root(parent, s->ci[s->general[g]])]];
+        grn__hub *hub = &s->hubs[grain_hub(parent, hub_of, s->ci[s->general[g]])];
         s->hub_general[hub->gen0 + hub->n_general++] = s->general[g];
     }
     for (size_t r = 0; r < s->n_runs; r++)

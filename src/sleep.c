@@ -371,9 +371,12 @@ static int pinned(const grn__run *r, size_t k) { return pin_holding(r, k, 0) != 
 
 /* ---- the hubs ----------------------------------------------------------------- */
 
-static grn__pin *hub_pin(grn_sim *s, const grn__hub *hub, size_t k)
+/* Pin k of hub `hub`; *run (if run is not NULL) receives the run it lies in. */
+static grn__pin *hub_pin(const grn_sim *s, const grn__hub *hub, size_t k, grn__run **run)
 {
     const size_t *rp = s->hub_pins + 2 * (hub->pin0 + k);
+    if (run)
+        *run = &s->runs[rp[0]];
     return &s->runs[rp[0]].pins[rp[1]];
 }
 
@@ -386,9 +389,8 @@ static int for_hub_dofs(grn_sim *s, size_t h, int (*fn)(grn_sim *, size_t))
     for (size_t k = 0; k < hub->n_dofs && rc == GRN_OK; k++)
         rc = fn(s, s->hub_dofs[hub->dof0 + k]);
     for (size_t p = 0; p < hub->n_pins && rc == GRN_OK; p++) {
-        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
-        const grn__run *run = &s->runs[rp[0]];
-        const grn__pin *pin = &run->pins[rp[1]];
+        grn__run *run;
+        const grn__pin *pin = hub_pin(s, hub, p, &run);
         for (size_t k = pin->lo; k <= pin->hi && rc == GRN_OK; k++)
             for (size_t c = 0; c < run->stride && rc == GRN_OK; c++)
                 rc = fn(s, run_dof(run, k) + c);
@@ -401,9 +403,9 @@ static size_t hub_dof_count(const grn_sim *s, size_t h)
     const grn__hub *hub = &s->hubs[h];
     size_t n = hub->n_dofs;
     for (size_t p = 0; p < hub->n_pins; p++) {
-        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
-        const grn__pin *pin = &s->runs[rp[0]].pins[rp[1]];
-        n += s->runs[rp[0]].stride * (pin->hi - pin->lo + 1);
+        grn__run *run;
+        const grn__pin *pin = hub_pin(s, hub, p, &run);
+        n += run->stride * (pin->hi - pin->lo + 1);
     }
     return n;
 }
@@ -415,7 +417,7 @@ static void set_hub_awake(grn_sim *s, size_t h, int awake)
         return;
     hub->awake = awake;
     for (size_t p = 0; p < hub->n_pins; p++)
-        hub_pin(s, hub, p)->awake = awake;
+        hub_pin(s, hub, p, NULL)->awake = awake;
     if (awake)
         s->n_hubs_asleep--;
     else
@@ -529,8 +531,9 @@ static int hub_may_sleep(grn_sim *s, size_t h)
     if (!hub_contacts_apart(s, hub))
         return 0;
     for (size_t p = 0; p < hub->n_pins; p++) {
-        const size_t *rp = s->hub_pins + 2 * (hub->pin0 + p);
-        if (!pin_apart(s, &s->runs[rp[0]], &s->runs[rp[0]].pins[rp[1]]))
+        grn__run *run;
+        const grn__pin *pin = hub_pin(s, hub, p, &run);
+        if (!pin_apart(s, run, pin))
             return 0;
     }
     return 1;
