@@ -824,24 +824,28 @@ static void build_awake_lists(grn_sim *s)
             s->awake_junctions[s->n_awake_junctions++] = s->junctions[k];
 }
 
-/* Sorted, merged list of the awake windows and the dofs outside runs. */
+/* Sorted, merged list of the awake windows and the dofs outside runs, from
+ * the awake lists (rebuilt first). */
 static int build_ranges(grn_sim *s)
 {
+    build_awake_lists(s);
     size_t n = 0;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        const grn__run *run = &s->runs[r];
-        size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
-        for (size_t k = 0; k < n_iv; k++)
-            if (push_range(s, &n, run_dof(run, iv[2 * k]), run_dof(run, iv[2 * k + 1] + 1)) !=
-                GRN_OK)
+    for (size_t a = 0; a < s->n_active_runs; a++) {
+        const size_t r = s->active_runs[a];
+        const size_t *iv = s->run_iv + 2 * GRN_RUN_INTERVALS * r;
+        for (size_t k = 0; k < s->run_n_iv[r]; k++)
+            if (push_range(s, &n, run_dof(&s->runs[r], iv[2 * k]),
+                           run_dof(&s->runs[r], iv[2 * k + 1] + 1)) != GRN_OK)
                 return GRN_ENOMEM;
     }
-    for (size_t h = 0; h < s->n_hubs; h++)
-        for (size_t k = 0; k < s->hubs[h].n_dofs && s->hubs[h].awake; k++) {
-            const size_t d = s->hub_dofs[s->hubs[h].dof0 + k];
+    for (size_t a = 0; a < s->n_awake_hubs; a++) {
+        const grn__hub *hub = &s->hubs[s->awake_hubs[a]];
+        for (size_t k = 0; k < hub->n_dofs; k++) {
+            const size_t d = s->hub_dofs[hub->dof0 + k];
             if (push_range(s, &n, d, d + 1) != GRN_OK)
                 return GRN_ENOMEM;
         }
+    }
     qsort(s->ranges, n, 2 * sizeof(size_t), cmp_range);
     size_t m = 0;
     for (size_t k = 0; k < n; k++) {
@@ -855,7 +859,6 @@ static int build_ranges(grn_sim *s)
         m++;
     }
     s->n_ranges = m;
-    build_awake_lists(s);
     s->ranges_dirty = 0;
     return GRN_OK;
 }
