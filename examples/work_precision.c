@@ -8,7 +8,8 @@
  *   work_precision --quick         a few steps per method only
  *   work_precision --stability     largest stable dt/tau of every method (bisection)
  *   work_precision --remedy        contact-onset remedies on the dimensionless scenes
- *   work_precision --calibrate     the error models of src/stepsize.c from the chart
+ *   work_precision --calibrate     the error models of src/stepsize.c from the chart (and,
+ *                                  for the transmission, from the paper's sweep)
  *
  * Scenes: "chain", the paper's solitary-wave chain (N = 50, d = 5 mm,
  * m = 0.517 g, k = 1.58e11 N/m^1.5, v_imp = 1 m/s), struck at grain 50 and
@@ -999,6 +1000,86 @@ static void print_coarseness(const chart *c, const scene *s)
     }
 }
 
+/* ---- the paper's sweep: what the transmission advice bounds -----------------------------
+ * GRN_STEPSIZE_TRANSMISSION bounds the largest |delta gamma_T| over the
+ * paper's sweep (alpha = 30 .. 85 degrees in steps of 5, "+" and "-", the
+ * protocol's auto model), as `ydiode --dt auto` runs it. The steep "-" runs,
+ * with their many junction collisions, have errors 10 (verlet) to 1000
+ * (yoshida6) times those of the chart's 60 degree "+" run at the same step.
+ * Errors are against the reference of the chart (yoshida6 at
+ * tau/REF_STEPS_PER_TAU), point by point.
+ */
+#define PAPER_ANGLES 12
+#define PAPER_ALPHA_FIRST 30.0
+#define PAPER_ALPHA_STEP 5.0
+#define PAPER_POINTS (2 * PAPER_ANGLES)
+#define PAPER_SWEEP_THREADS 2u
+
+typedef struct paper_sweep {
+    grn_sweep_point points[PAPER_POINTS];
+    double gamma_ref[PAPER_POINTS];
+    double tau;
+    double spread; /* largest difference of the check from the reference */
+} paper_sweep;
+
+/* gamma_T of every point of the sweep with a method at a step. */
+static int paper_sweep_gammas(const paper_sweep *p, const grn_integrator_type *t, double dt,
+                              double *gamma)
+{
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.n_main = yo.n_branch = N_GRAINS;
+    yo.mass = yo.branch_mass = GRAIN_M;
+    yo.diameter = GRAIN_D;
+    grn_scene_options so = GRN_SCENE_OPTIONS_INIT;
+    so.vimp = VIMP;
+    so.integrator = t;
+    so.dt = dt;
+    grn_sweep_options wo = GRN_SWEEP_OPTIONS_INIT;
+    wo.threads = PAPER_SWEEP_THREADS;
+    grn_scene_result res[PAPER_POINTS];
+    for (size_t k = 0; k < PAPER_POINTS; k++)
+        res[k] = (grn_scene_result)GRN_SCENE_RESULT_INIT;
+    int rc = grn_force_law_hertz(HERTZ_K, &yo.law);
+    if (rc == GRN_OK)
+        rc = grn_sweep_run(&yo, &so, PAPER_POINTS, p->points, &wo, res, NULL);
+    for (size_t k = 0; k < PAPER_POINTS; k++)
+        gamma[k] = res[k].gamma_t;
+    if (rc != GRN_OK && rc != GRN_EUNSTABLE)
+        fprintf(stderr, PROG ": the paper's sweep, %s, dt = %g s: %s\n", t->name, dt,
+                grn_strerror(rc));
+    return rc;
+}
+
+/* Largest |gamma_T - reference| over the sweep. */
+static int paper_sweep_error(const paper_sweep *p, const grn_integrator_type *t, double dt,
+                             double *err)
+{
+    double gamma[PAPER_POINTS];
+    int rc = paper_sweep_gammas(p, t, dt, gamma);
+    *err = 0.0;
+    for (size_t k = 0; k < PAPER_POINTS && rc == GRN_OK; k++)
+        *err = fmax(*err, fabs(gamma[k] - p->gamma_ref[k]));
+    return rc;
+}
+
+/* The points, the reference gamma_T of each and its check (forest_ruth at
+ * tau/CHECK_STEPS_PER_TAU). */
+static int paper_sweep_init(paper_sweep *p)
+{
+    for (size_t a = 0; a < PAPER_ANGLES; a++) {
+        const double alpha = PAPER_ALPHA_FIRST + PAPER_ALPHA_STEP * (double)a;
+        p->points[2 * a] = (grn_sweep_point){alpha, GRN_YJUNCTION_PLUS};
+        p->points[2 * a + 1] = (grn_sweep_point){alpha, GRN_YJUNCTION_MINUS};
+    }
+    p->tau = hertz_tau(HERTZ_K, VIMP);
+    int rc = paper_sweep_gammas(p, grn_integrator_yoshida6, p->tau / REF_STEPS_PER_TAU,
+                                p->gamma_ref);
+    if (rc == GRN_OK)
+        rc = paper_sweep_error(p, grn_integrator_forest_ruth, p->tau / CHECK_STEPS_PER_TAU,
+                               &p->spread);
+    return rc;
+}
+
 /* ---- calibration and check of the step-size advice ------------------------------------ */
 
 #define ADVICE_MARGIN 2.0 /* C puts every calibration point this far below the line */
@@ -1034,20 +1115,11 @@ typedef struct calibration {
     size_t points;
 } calibration;
 
-static calibration calibrate(const chart *c, const grn_integrator_type *t, grn_stepsize_measure m)
+/* The model through the points (x = dt / tau, error) of one method: p the
+ * least-squares slope of log error against log x, c ADVICE_MARGIN times the
+ * largest error / x^p. Fewer than 3 points: no model. */
+static calibration fit_model(const double *xs, const double *es, size_t n)
 {
-    double xs[N_LADDER], es[N_LADDER];
-    size_t n = 0;
-    scene_id primary = m == GRN_STEPSIZE_TRANSMISSION ? SCENE_Y : SCENE_CHAIN;
-    const double lo = m == GRN_STEPSIZE_TRACE ? FIT_MIN_ERROR_TRACE : FIT_MIN_ERROR;
-    for (size_t i = 0; i < c->n && n < N_LADDER; i++) {
-        const row *w = &c->rows[i];
-        double e = w->st.method == t && w->scene == primary ? measure_error(c, w, m) : NAN;
-        if (e >= lo && e <= FIT_MAX_ERROR) {
-            xs[n] = w->st.dt_tau;
-            es[n++] = e;
-        }
-    }
     calibration k = {0.0, NAN, INFINITY, 0.0, n};
     if (n < 3)
         return k;
@@ -1065,12 +1137,63 @@ static calibration calibrate(const chart *c, const grn_integrator_type *t, grn_s
     return k;
 }
 
-/* The model table of src/stepsize.c, from the chart and the stability limits. */
-static int print_calibration(const chart *c)
+/* Whether an error lies in the fit window of a measure. */
+static int in_fit_window(double e, grn_stepsize_measure m)
+{
+    const double lo = m == GRN_STEPSIZE_TRACE ? FIT_MIN_ERROR_TRACE : FIT_MIN_ERROR;
+    return e >= lo && e <= FIT_MAX_ERROR;
+}
+
+/* The model of a chart measure (amplitude, trace, energy) from the chart's rows. */
+static calibration calibrate(const chart *c, const grn_integrator_type *t, grn_stepsize_measure m)
+{
+    double xs[N_LADDER], es[N_LADDER];
+    size_t n = 0;
+    for (size_t i = 0; i < c->n && n < N_LADDER; i++) {
+        const row *w = &c->rows[i];
+        double e = w->st.method == t && w->scene == SCENE_CHAIN ? measure_error(c, w, m) : NAN;
+        if (in_fit_window(e, m)) {
+            xs[n] = w->st.dt_tau;
+            es[n++] = e;
+        }
+    }
+    return fit_model(xs, es, n);
+}
+
+/* The transmission model of a method: the largest error over the paper's
+ * sweep at each step of the method's ladder, coarse to fine, until two
+ * steps in a row fall below the fit window (finer ones would too). */
+static int calibrate_sweep(const paper_sweep *p, const grn_integrator_type *t, calibration *k)
+{
+    setting st[N_LADDER + N_TOLS];
+    const size_t n_st = method_settings(t, 0, st);
+    double xs[N_LADDER], es[N_LADDER];
+    size_t n = 0, below = 0;
+    for (size_t i = 0; i < n_st && below < 2; i++) {
+        double e;
+        int rc = paper_sweep_error(p, t, st[i].dt_tau * p->tau, &e);
+        if (rc == GRN_EUNSTABLE)
+            continue; /* too coarse a step for some run */
+        if (rc != GRN_OK)
+            return rc;
+        below = e < FIT_MIN_ERROR ? below + 1 : 0;
+        if (in_fit_window(e, GRN_STEPSIZE_TRANSMISSION)) {
+            xs[n] = st[i].dt_tau;
+            es[n++] = e;
+        }
+    }
+    *k = fit_model(xs, es, n);
+    return GRN_OK;
+}
+
+/* The model table of src/stepsize.c, from the chart, the paper's sweep
+ * (transmission) and the stability limits. */
+static int print_calibration(const chart *c, const paper_sweep *p)
 {
     scene chain;
     if (scene_build(&chain, SCENE_CHAIN, HERTZ_K, VIMP) != GRN_OK)
         return 1;
+    printf("    /* the paper's sweep: reference checked to %.1e in gamma_T */\n", p->spread);
     printf("    /* name: stability limit; per measure {c, p, x_min, x_max} */\n");
     int status = 0;
     for (size_t i = 0; i < grn_integrator_type_count() && status == 0; i++) {
@@ -1080,9 +1203,12 @@ static int print_calibration(const chart *c)
         if (stable_limit(&chain, t, &limit) != GRN_OK)
             status = 1;
         printf("    {&grn_integrator_%s, %.4f,\n     {", t->name, limit);
-        for (int m = 0; m < GRN_STEPSIZE_MEASURES; m++) {
-            calibration k = is_adaptive(t) ? (calibration){0.0, 0.0, 0.0, 0.0, 0}
-                                           : calibrate(c, t, (grn_stepsize_measure)m);
+        for (int m = 0; m < GRN_STEPSIZE_MEASURES && status == 0; m++) {
+            calibration k = {0.0, 0.0, 0.0, 0.0, 0}; /* adaptive: no model */
+            if (!is_adaptive(t) && m == GRN_STEPSIZE_TRANSMISSION)
+                status = calibrate_sweep(p, t, &k) != GRN_OK;
+            else if (!is_adaptive(t))
+                k = calibrate(c, t, (grn_stepsize_measure)m);
             if (k.points < 3)
                 printf("{0.0, 0.0, 0.0, 0.0}");
             else
@@ -1094,8 +1220,23 @@ static int print_calibration(const chart *c)
     return status;
 }
 
+/* The error a measure reaches at a step: on the chain, or over the paper's sweep. */
+static int achieved_error(const scene *s, const measured *ref, const paper_sweep *p,
+                          const grn_integrator_type *t, grn_stepsize_measure m, double dt,
+                          double *e)
+{
+    if (m == GRN_STEPSIZE_TRANSMISSION)
+        return paper_sweep_error(p, t, dt, e);
+    setting st = {t, dt / s->tau, 0.0};
+    row w;
+    int rc = run_row(s, &st, ref, &w);
+    *e = m == GRN_STEPSIZE_AMPLITUDE ? w.peak_lib_error : w.error_trace;
+    return rc;
+}
+
 /* Runs at the advised step: the achieved error must be within the target. */
-static int check_advice(const scene *scenes, const measured *refs, int mask)
+static int check_advice(const scene *scenes, const measured *refs, const paper_sweep *p,
+                        int mask)
 {
     static const double targets[] = {1e-4, 1e-6, 1e-8};
     static const grn_stepsize_measure measures[] = {GRN_STEPSIZE_AMPLITUDE,
@@ -1103,7 +1244,11 @@ static int check_advice(const scene *scenes, const measured *refs, int mask)
                                                     GRN_STEPSIZE_TRACE};
     int failures = 0;
     printf("\nStep-size advice (grn_stepsize_advise()) checked: a run at the advised step; "
-           "amplitude and trace\non the chain, transmission on the Y.\n");
+           "amplitude and trace\non the chain, transmission over the paper's sweep (the largest "
+           "error of its %d runs).\n", PAPER_POINTS);
+    if (mask & (1 << SCENE_Y))
+        printf("The paper's sweep: reference yoshida6 at tau/%g, forest_ruth at tau/%g differs "
+               "by up to %.1e.\n", REF_STEPS_PER_TAU, CHECK_STEPS_PER_TAU, p->spread);
     printf("%-16s %-13s %8s %11s %10s %10s  %s\n", "method", "measure", "target", "dt_s",
            "dt/tau", "achieved", "");
     for (size_t i = 0; i < grn_integrator_type_count(); i++) {
@@ -1125,13 +1270,9 @@ static int check_advice(const scene *scenes, const measured *refs, int mask)
                     printf("%11s (%s)\n", "-", grn_status_name(rc));
                     continue;
                 }
-                setting st = {t, dt / s->tau, 0.0};
-                row w;
-                if (run_row(s, &st, &refs[sc], &w) != GRN_OK)
+                double e;
+                if (achieved_error(s, &refs[sc], p, t, measures[m], dt, &e) != GRN_OK)
                     return -1;
-                double e = measures[m] == GRN_STEPSIZE_AMPLITUDE ? w.peak_lib_error
-                           : measures[m] == GRN_STEPSIZE_TRACE   ? w.error_trace
-                                                                 : w.error_gamma;
                 failures += !(e <= targets[k]);
                 printf("%11.4e %10.5f %10.2e  %s\n", dt, dt / s->tau, e,
                        e <= targets[k] ? "ok" : "EXCEEDED");
@@ -1527,6 +1668,7 @@ static int run_chart(const run_config *cfg)
     scene scenes[N_SCENES];
     measured refs[N_SCENES];
     chart c = {NULL, 0, 0};
+    paper_sweep paper = {{{0.0, GRN_YJUNCTION_PLUS}}, {0.0}, NAN, NAN};
     int status = 0, built = 0;
     if (cfg->csv)
         print_csv_header();
@@ -1548,11 +1690,14 @@ static int run_chart(const run_config *cfg)
     if (status == 0 && cfg->csv)
         for (size_t i = 0; i < c.n; i++)
             print_csv_row(&c.rows[i]);
+    else if (status == 0 && (cfg->calibrate || (cfg->scenes & (1 << SCENE_Y))) &&
+             paper_sweep_init(&paper) != GRN_OK)
+        status = 1;
     else if (status == 0 && cfg->calibrate)
-        status = print_calibration(&c);
+        status = print_calibration(&c, &paper);
     else if (status == 0) {
         print_report(cfg, &c, scenes, refs);
-        int failures = check_advice(scenes, refs, cfg->scenes);
+        int failures = check_advice(scenes, refs, &paper, cfg->scenes);
         if (failures != 0) {
             printf("%d advised steps missed their target\n", failures);
             status = 1;

@@ -13,7 +13,8 @@
  * 1 a run failed, 2 bad arguments.
  *
  * --dt auto: the step the library advises for the integrator and an error of
- * AUTO_TARGET in gamma_T (grn_stepsize_advise(), docs/work-precision.md).
+ * AUTO_TARGET in gamma_T, the largest over the paper's sweep
+ * (grn_stepsize_advise(), docs/work-precision.md).
  *
  * --trace FILE: velocities of TBC 15, BBC 15 and MC 15 against time (the
  * paper's Figs 2-4). --junction-trace FILE: displacements of grain 0, MC 1-2,

@@ -20,8 +20,10 @@ typedef struct method_models {
 } method_models;
 
 /*
- * Printed by `work_precision --calibrate` from the chart's runs (Release
- * build; docs/work-precision.md): p the least-squares slope over the points
+ * Printed by `work_precision --calibrate` from the chart's runs and, for
+ * the transmission, from runs of the paper's whole sweep at the chart's
+ * steps (the largest error of its 24 runs; Release build;
+ * docs/work-precision.md): p the least-squares slope over the points
  * whose error lies in [1e-11, 1e-2] (1e-10 for the trace), c twice the
  * largest error / x^p among them, [x_min, x_max] their range. The stability
  * limits are printed by `work_precision --stability` (bisection to 1e-4
@@ -32,29 +34,29 @@ static const method_models models[] = {
     /* type, x_stable, {c, p, x_min, x_max} for amplitude, transmission, trace, energy */
     {&grn_integrator_verlet, 0.0964,
      {{1.067e-01, 2.596, 0.0002441, 0.125},
-      {3.511e-02, 2.041, 0.0002441, 0.125},
+      {1.810e-01, 1.995, 0.0002441, 0.125},
       {2.277e+00, 2.004, 0.0002441, 0.08333},
       {8.012e-02, 1.944, 0.0002441, 0.125}}},
     {&grn_integrator_position_verlet, 0.0761,
      {{2.571e-01, 1.997, 0.0002441, 0.08333},
-      {4.252e-02, 1.977, 0.0002441, 0.08333},
+      {1.028e-01, 2.004, 0.0002441, 0.08333},
       {2.187e+00, 1.998, 0.0002441, 0.08333},
       {1.337e-01, 2.029, 0.0002441, 0.08333}}},
     {&grn_integrator_forest_ruth, 0.2255,
      {{5.079e-01, 3.095, 0.000651, 0.25},
-      {3.533e-01, 3.487, 0.001302, 0.25},
+      {1.197e-01, 2.535, 0.0004883, 0.25},
       {3.392e+00, 3.109, 0.000651, 0.1667},
-      {7.132e-02, 2.666, 0.0004883, 0.25}}},
+      {7.078e-02, 2.665, 0.0004883, 0.25}}},
     {&grn_integrator_yoshida6, 0.5264,
      {{1.520e-01, 3.474, 0.001953, 0.5},
-      {3.158e-04, 2.616, 0.003906, 0.5},
+      {1.912e-02, 2.570, 0.001302, 0.5},
       {7.671e-02, 2.959, 0.001953, 0.3333},
-      {3.249e-03, 2.576, 0.001302, 0.5}}},
+      {3.335e-03, 2.590, 0.001302, 0.5}}},
     {&grn_integrator_rk4, 0.1828,
      {{7.560e-02, 2.825, 0.000651, 0.1667},
-      {1.033e+01, 4.317, 0.002604, 0.1667},
+      {2.818e-01, 2.707, 0.0004883, 0.1667},
       {2.741e-01, 2.769, 0.000651, 0.1667},
-      {4.521e-01, 2.869, 0.0004883, 0.1667}}},
+      {4.520e-01, 2.869, 0.0004883, 0.1667}}},
     {&grn_integrator_dopri5, 0.3749,
      {{0.0, 0.0, 0.0, 0.0},
       {0.0, 0.0, 0.0, 0.0},
@@ -62,9 +64,9 @@ static const method_models models[] = {
       {0.0, 0.0, 0.0, 0.0}}},
     {&grn_integrator_gear5, 0.1891,
      {{1.638e-01, 2.628, 0.000651, 0.25},
-      {2.130e+00, 3.854, 0.001953, 0.1667},
+      {1.713e-01, 2.530, 0.0004883, 0.1667},
       {6.988e-01, 2.633, 0.000651, 0.25},
-      {2.332e-01, 2.807, 0.0004883, 0.1667}}},
+      {2.303e-01, 2.807, 0.0004883, 0.1667}}},
 };
 
 #define N_MODELS (sizeof models / sizeof models[0])

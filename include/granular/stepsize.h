@@ -25,8 +25,9 @@
  * What the advice promises is exactly this: on the calibration scenes the
  * measured error at every calibrated step is below the model. On other
  * scenes of Hertz grains the errors of the same measures are of the same
- * size as long as the dynamics are alike (a solitary wave along chains, a
- * few junction collisions); other contact laws are not calibrated.
+ * size as long as the dynamics are alike (solitary waves along chains,
+ * junction collisions like those of the paper's sweep, which the
+ * transmission model covers); other contact laws are not calibrated.
  */
 #ifndef GRANULAR_STEPSIZE_H
 #define GRANULAR_STEPSIZE_H
@@ -50,8 +51,10 @@ typedef enum grn_stepsize_measure {
      */
     GRN_STEPSIZE_AMPLITUDE = 0,
     /**
-     * |delta gamma_T|: the transmitted energy fraction of grn_scene_measure()
-     * on the paper's Y (N = 50) at alpha = 60 degrees, scene "+".
+     * |delta gamma_T|: the transmitted energy fraction of grn_scene_measure(),
+     * the largest error over the paper's sweep (the Y with N = 50 at
+     * alpha = 30, 35, ..., 85 degrees, scenes "+" and "-", the auto model:
+     * 24 runs, as ydiode runs them). The steep "-" runs set it.
      */
     GRN_STEPSIZE_TRANSMISSION = 1,
     /**

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Every cmocka test program under valgrind memcheck: no error and no leak
-# (definite, indirect or possible). test_scene runs the measurement
-# protocol on full-size Y scenes and takes minutes under valgrind; it is
-# left to the sanitizer build, which covers the same code.
+# (definite, indirect or possible). test_scene and test_stepsize_sweep run
+# the measurement protocol on full-size Y scenes (the latter on the paper's
+# whole sweep, many times) and take minutes under valgrind; they are left to
+# the sanitizer build, which covers the same code.
 #
 #   valgrind.sh BUILD_DIR
 set -euo pipefail
 build=$1
-skip=" test_scene "
+skip=" test_scene test_stepsize_sweep "
 failed=0
 count=0
 for program in "$build"/tests/test_*; do
