@@ -26,10 +26,9 @@
 
 #include "kernel.h"
 
-/* Awake windows of at least this many contacts take the vectorised loop
- * (and so do dense runs and planar runs when the vectors are 8 wide:
- * grn__wide_vectors());
- * shorter ones the scalar one (a vector loop's set-up outweighs its gain). */
+/* Awake windows of at least this many contacts take the vectorised loops
+ * (and so do dense runs when the vectors are 8 wide: grn__wide_vectors());
+ * shorter ones the scalar ones (a vector loop's set-up outweighs its gain). */
 #define CLOSED_LOOP_MIN 8
 /* Contacts tested together for "all open" by the dense Hertz loop. */
 #define HERTZ_GROUP 8
@@ -337,19 +336,19 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
  * z0 - (2 s.u + u.u) / (|s + u| + L) has no round-off at rest, and a contact
  * touching at rest is open exactly when 2 s.u + u.u >= 0 (no square root).
  */
-/* The force of a planar contact from its stretch numerator num, without a
- * branch (zero when the contact is open): the arithmetic both planar Hertz
- * loops share, so that they agree bit for bit. */
-static inline void planar_hertz_contact(double k, double z0, double zf, double sx, double sy,
-                                        double L, double ux, double uy, double num, double *fx,
-                                        double *fy)
+/* The overlap *z, the unit normal n and the force magnitude (+0 when the
+ * contact is open) of a planar contact from its stretch numerator num: the
+ * arithmetic both planar Hertz loops share, so that they agree bit for bit. */
+static inline double planar_hertz_magnitude(double k, double z0, double zf, double sx,
+                                            double sy, double L, double ux, double uy,
+                                            double num, double *z, double n[2])
 {
     const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
-    const double z = z0 - num / (D + L);
-    const double zp = open_below(z, zf);
-    const double F = k * zp * sqrt(zp);
-    *fx = z > zf ? F * (dx / D) : 0.0;
-    *fy = z > zf ? F * (dy / D) : 0.0;
+    *z = z0 - num / (D + L);
+    const double zp = open_below(*z, zf);
+    n[0] = dx / D;
+    n[1] = dy / D;
+    return k * zp * sqrt(zp);
 }
 
 static void planar_hertz_force(double k, double z0, double zf, double sx, double sy, double L,
@@ -359,7 +358,10 @@ static void planar_hertz_force(double k, double z0, double zf, double sx, double
     f[0] = f[1] = 0.0;
     if (z0 == 0.0 && num >= 0.0)
         return;
-    planar_hertz_contact(k, z0, zf, sx, sy, L, ux, uy, num, &f[0], &f[1]);
+    double z, n[2];
+    const double F = planar_hertz_magnitude(k, z0, zf, sx, sy, L, ux, uy, num, &z, n);
+    f[0] = z > zf ? F * n[0] : 0.0;
+    f[1] = z > zf ? F * n[1] : 0.0;
 }
 
 /* The built-in Hertz law on a planar run, contacts lo .. hi-1 in one pass
@@ -389,12 +391,14 @@ static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size
     }
 }
 
-/* planar_run_hertz() where the vectors are 8 wide (grn__wide_vectors()):
- * the same arithmetic per contact, in two passes per block, forces then
- * accelerations, with every contact's square roots and divisions taken and
- * the open contacts' forces set to zero afterwards, so that the compiler
- * vectorises the first pass. The rest separations come from the contact
- * arrays, which for a uniform run hold the run's own values. */
+/* planar_run_hertz() on the awake windows of sleeping grains (mostly closed
+ * contacts: 1.4x faster than planar_run_hertz() on the paper's planar sweep
+ * with AVX2, 1.2x with SSE2) and on every run where the vectors are 8 wide
+ * (grn__wide_vectors()): the same arithmetic per contact, in two passes
+ * per block, forces then accelerations, with every contact's square roots
+ * and divisions taken, so that the compiler vectorises the first pass. The
+ * rest separations come from the contact arrays, which for a uniform run
+ * hold the run's own values. */
 GRN_VECTOR_CLONES
 static void planar_run_hertz_wide(const grn_sim *s, const grn__run *r, double k, size_t lo,
                                   size_t hi, const double *restrict q, double *restrict a,
@@ -414,8 +418,17 @@ static void planar_run_hertz_wide(const grn_sim *s, const grn__run *r, double k,
             const size_t c = b + m;
             const double L = Lr[c], sx = L * nr[2 * c], sy = L * nr[2 * c + 1];
             const double ux = qb[2 * m + 2] - qb[2 * m], uy = qb[2 * m + 3] - qb[2 * m + 1];
-            planar_hertz_contact(k, z0r[c], r->z_open, sx, sy, L, ux, uy,
-                                 grn__stretch_numerator(sx, sy, ux, uy), &fx[m + 1], &fy[m + 1]);
+            double z, n[2];
+            const double F = planar_hertz_magnitude(k, z0r[c], r->z_open, sx, sy, L, ux, uy,
+                                                    grn__stretch_numerator(sx, sy, ux, uy), &z, n);
+            /* F n + 0: F n where the contact is closed, +0 where it is open
+             * (F = +0), planar_hertz_force()'s values up to the sign of a
+             * zero (which no position or velocity sees), without the
+             * conditional that keeps the compiler from vectorising the loop
+             * without AVX-512's masks (it may not evaluate the divisions
+             * for n where the source does not) */
+            fx[m + 1] = F * n[0] + 0.0;
+            fy[m + 1] = F * n[1] + 0.0;
         }
         double *restrict ab = ar + 2 * b;
         const double *restrict imb = imr + 2 * b;
@@ -483,7 +496,8 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
     }
     const grn_force_law *law = &s->laws[r->law];
     double f[2] = {0.0, 0.0};
-    if (law->type == grn_force_hertz && s->wide_vectors && hi - lo >= CLOSED_LOOP_MIN)
+    if (law->type == grn_force_hertz && (s->sleeping || s->wide_vectors) &&
+        hi - lo >= CLOSED_LOOP_MIN)
         planar_run_hertz_wide(s, r, law->params[0], lo, hi, q, a, f);
     else if (law->type == grn_force_hertz)
         planar_run_hertz(s, r, law->params[0], lo, hi, q, a, f);

@@ -302,6 +302,50 @@ static void test_planar_y_scenes_sleeping_match_dense(void **state)
     check_y_scenes(GRN_MODEL_PLANAR, 85.0);
 }
 
+/* The two planar Hertz loops agree bit for bit: the awake window of
+ * sleeping grains takes the vectorised one, dense stepping the branching
+ * one (where the vectors are 8 wide dense stepping takes the vectorised one
+ * too). A 24-grain planar chain with every grain moving, its contacts
+ * closed and open, compressed along and across the axis, stepped 12 times
+ * both ways: every displacement and velocity has the same bits (checked to
+ * fail when the vectorised loop's force is one rounding larger). */
+static void test_planar_loops_agree_bit_for_bit(void **state)
+{
+    (void)state;
+    const size_t n = 24;
+    grn_network *net = make_chain(n);
+    grn_sim *sims[2] = {make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 0),
+                        make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 1)};
+    for (size_t g = 0; g < n; g++) {
+        /* the end contacts pressed by 5e-7 m, so that no end grain flies off */
+        const size_t inner = g == 0 ? 1 : g == n - 1 ? n - 2 : g;
+        const double x = (double)inner, press = g == 0 ? 5e-7 : g == n - 1 ? -5e-7 : 0.0;
+        const double u[2] = {1e-6 * sin(1.3 * x) + press, 3e-7 * cos(0.7 * (double)g)};
+        const double v[2] = {0.1 * cos((double)g), 0.05 * sin(2.0 * (double)g)};
+        for (int k = 0; k < 2; k++) {
+            assert_int_equal(grn_sim_set_displacement(sims[k], g, u), GRN_OK);
+            assert_int_equal(grn_sim_set_velocity(sims[k], g, v), GRN_OK);
+        }
+    }
+    for (int k = 0; k < 2; k++)
+        assert_int_equal(grn_sim_step(sims[k], 12), GRN_OK);
+    size_t awake;
+    assert_int_equal(grn_sim_awake_count(sims[1], &awake), GRN_OK);
+    assert_int_equal(awake, 2 * n); /* one window: the vectorised loop */
+    for (size_t g = 0; g < n; g++) {
+        double u[2][2], v[2][2];
+        for (int k = 0; k < 2; k++) {
+            assert_int_equal(grn_sim_displacement(sims[k], g, u[k]), GRN_OK);
+            assert_int_equal(grn_sim_velocity(sims[k], g, v[k]), GRN_OK);
+        }
+        assert_memory_equal(u[0], u[1], sizeof u[0]);
+        assert_memory_equal(v[0], v[1], sizeof v[0]);
+    }
+    grn_sim_destroy(sims[0]);
+    grn_sim_destroy(sims[1]);
+    grn_network_destroy(net);
+}
+
 /* A sleeping grain in free flight is advanced exactly: a lone two-grain
  * chain whose grains fly apart sleeps at once, and after a long time each
  * position is q0 + v t to the rounding of that product. */
@@ -782,6 +826,7 @@ int main(void)
         cmocka_unit_test(test_planar_y_scenes_sleeping_match_dense),
         cmocka_unit_test(test_free_flight_is_exact),
         cmocka_unit_test(test_planar_free_flight_is_exact),
+        cmocka_unit_test(test_planar_loops_agree_bit_for_bit),
         cmocka_unit_test(test_chain_tail_sleeps_behind_the_wave),
         cmocka_unit_test(test_still_grain_stays_put),
         cmocka_unit_test(test_chain_between_two_junctions_sleeps),
