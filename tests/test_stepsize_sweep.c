@@ -3,10 +3,11 @@
  * (stepsize.h, GRN_STEPSIZE_TRANSMISSION): at the step advised for an error
  * of TARGET, every fixed-step method keeps the largest |delta gamma_T| of
  * the 24 runs (alpha = 30 .. 85 degrees, "+" and "-", the protocol's auto
- * model) within TARGET. The steep "-" runs, with many junction collisions,
- * set that bound; a model fitted on the 60 degree "+" run alone advises
- * steps up to several times too coarse for them. Under valgrind this takes
- * minutes (tests/scripts/valgrind.sh skips it); the sanitizer build runs it.
+ * model) within TARGET. The steep runs (mostly "-"), with many junction
+ * collisions, set that bound; a model fitted on the 60 degree "+" run
+ * alone advises steps up to several times too coarse for them. Under
+ * valgrind this takes minutes (tests/scripts/valgrind.sh skips it); the
+ * sanitizer build runs it.
  */
 #include "test_util.h"
 

@@ -54,7 +54,7 @@ typedef enum grn_stepsize_measure {
      * |delta gamma_T|: the transmitted energy fraction of grn_scene_measure(),
      * the largest error over the paper's sweep (the Y with N = 50 at
      * alpha = 30, 35, ..., 85 degrees, scenes "+" and "-", the auto model:
-     * 24 runs, as ydiode runs them). The steep "-" runs set it.
+     * 24 runs, as ydiode runs them). The steep angles set it.
      */
     GRN_STEPSIZE_TRANSMISSION = 1,
     /**
