@@ -1096,17 +1096,19 @@ static const row *twin(const chart *c, const row *w)
     return NULL;
 }
 
-/* The error of a measure at the setting of a row (and of its twin in the
- * other scene); NaN when the chart lacks what the measure needs. */
+/* The error of a chart measure (amplitude, trace, energy) at the setting of
+ * a row (and of its twin in the other scene); NaN when the chart lacks what
+ * the measure needs, and for the transmission, which the sweep measures
+ * (calibrate_sweep()). */
 static double measure_error(const chart *c, const row *w, grn_stepsize_measure m)
 {
     const row *u = twin(c, w);
-    const row *chain_row = w->scene == SCENE_CHAIN ? w : u, *y_row = w->scene == SCENE_Y ? w : u;
+    const row *chain_row = w->scene == SCENE_CHAIN ? w : u;
     switch (m) {
     case GRN_STEPSIZE_AMPLITUDE: return chain_row ? chain_row->peak_lib_error : NAN;
-    case GRN_STEPSIZE_TRANSMISSION: return y_row ? y_row->error_gamma : NAN;
     case GRN_STEPSIZE_TRACE: return u ? fmax(w->error_trace, u->error_trace) : w->error_trace;
-    default: return u ? fmax(w->energy_error, u->energy_error) : w->energy_error;
+    case GRN_STEPSIZE_ENERGY: return u ? fmax(w->energy_error, u->energy_error) : w->energy_error;
+    default: return NAN;
     }
 }
 
