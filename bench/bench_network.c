@@ -4,8 +4,10 @@
  * loose junction grains, bending by 0.5 rad at each junction and back at
  * the next (in the axial model every junction is a hub of its own and every
  * middle chain is pinned at both ends: src/sleep.c). The last chain is
- * struck at its free end (1 m/s) and the network stepped for T with
- * velocity Verlet at dt = 1e-9 s, dense and with sleeping grains.
+ * struck at its free end (1 m/s), with --both-ends the first one too (two
+ * waves run toward each other; with J = 0 along one chain), and the network
+ * stepped for T with velocity Verlet at dt = 1e-9 s, dense and with sleeping
+ * grains.
  *
  * For each J it prints the dofs, the awake dofs at T and their mean over
  * the run (sampled every 10 us), the junctions the wave has reached by T
@@ -16,7 +18,7 @@
  *
  * A benchmark, not a test.
  *
- *   bench_network [--csv] [--junctions J1,J2,...] [--n N] [--time T]
+ *   bench_network [--csv] [--junctions J1,J2,...] [--n N] [--time T] [--both-ends]
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -33,7 +35,7 @@
 #define MAX_SIZES 16
 
 typedef struct options {
-    int csv;
+    int csv, both_ends;
     size_t n, sizes[MAX_SIZES], n_sizes;
     double t_end;
 } options;
@@ -93,7 +95,9 @@ static grn_network *build(size_t junctions, size_t n, size_t *junction)
     return net;
 }
 
-static grn_sim *struck_sim(const grn_network *net, size_t junctions, int sleep)
+/* The last chain struck at its free end (its grain n, toward grain 1), and
+ * with both_ends the first chain's free end (its grain 1) toward grain n. */
+static grn_sim *struck_sim(const grn_network *net, size_t junctions, int both_ends, int sleep)
 {
     grn_sim_options so = GRN_SIM_OPTIONS_INIT;
     so.dt = DT;
@@ -101,6 +105,13 @@ static grn_sim *struck_sim(const grn_network *net, size_t junctions, int sleep)
     grn_sim *sim = NULL;
     check(grn_sim_create(&sim, net, &so), "creating the simulation");
     check(grn_sim_strike_chain(sim, junctions, 1.0), "striking");
+    if (both_ends) {
+        size_t first;
+        double axis[2];
+        check(grn_chain_layout(net, 0, NULL, axis), "finding the first chain");
+        check(grn_chain_grain(net, 0, 1, &first), "finding the first chain's end");
+        check(grn_sim_set_velocity(sim, first, axis), "striking the other end");
+    }
     return sim;
 }
 
@@ -130,7 +141,8 @@ static result measure(size_t junctions, const options *o)
     if (!junction)
         die("allocating", GRN_ENOMEM);
     grn_network *net = build(junctions, o->n, junction);
-    grn_sim *dense = struck_sim(net, junctions, 0), *sleepy = struck_sim(net, junctions, 1);
+    grn_sim *dense = struck_sim(net, junctions, o->both_ends, 0);
+    grn_sim *sleepy = struck_sim(net, junctions, o->both_ends, 1);
     result r = {0};
     const double steps = o->t_end / DT;
     r.ns_dense = 1e9 * run(dense, o->t_end, NULL) / steps;
@@ -151,7 +163,8 @@ static result measure(size_t junctions, const options *o)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: bench_network [--csv] [--junctions J1,J2,...] [--n N] [--time T]\n");
+    fprintf(stderr, "usage: bench_network [--csv] [--junctions J1,J2,...] [--n N] [--time T] "
+                    "[--both-ends]\n");
     exit(2);
 }
 
@@ -170,10 +183,12 @@ static size_t parse_sizes(const char *list, size_t *sizes)
 
 static options parse(int argc, char **argv)
 {
-    options o = {0, 30, {1, 5, 20, 100}, 4, 0.4e-3};
+    options o = {0, 0, 30, {1, 5, 20, 100}, 4, 0.4e-3};
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--csv") == 0)
             o.csv = 1;
+        else if (strcmp(argv[i], "--both-ends") == 0)
+            o.both_ends = 1;
         else if (strcmp(argv[i], "--junctions") == 0 && i + 1 < argc)
             o.n_sizes = parse_sizes(argv[++i], o.sizes);
         else if (strcmp(argv[i], "--n") == 0 && i + 1 < argc)
@@ -195,9 +210,9 @@ int main(int argc, char **argv)
         printf("junctions,grains_per_chain,dofs,awake_end,awake_mean,junctions_reached,"
                "ns_per_step_dense,ns_per_step_sleeping\n");
     else
-        printf("%zu-grain chains joined by junctions, axial model, struck at one end, %.2g ms "
+        printf("%zu-grain chains joined by junctions, axial model, struck at %s, %.2g ms "
                "of velocity Verlet at dt = 1 ns\n%9s %7s %9s %10s %8s %12s %14s %9s\n",
-               o.n, 1e3 * o.t_end, "junctions", "dofs", "awake(T)", "awake mean", "reached",
+               o.n, o.both_ends ? "both ends" : "one end", 1e3 * o.t_end, "junctions", "dofs", "awake(T)", "awake mean", "reached",
                "dense ns/st", "sleeping ns/st", "speed-up");
     for (size_t k = 0; k < o.n_sizes; k++) {
         const result r = measure(o.sizes[k], &o);

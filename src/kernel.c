@@ -132,8 +132,8 @@ static void plan_runs(grn_sim *s, unsigned char *written)
         grn__run *run = &s->runs[r];
         const size_t last = run->d0 + stride * run->count;
         finish_run(s, run);
-        run->lo = 0;
-        run->hi = run->count;
+        run->win[0] = (grn__window){0, run->count};
+        run->n_win = 1;
         /* an end grain already written by an earlier run is added to, not set */
         run->shares_first = written[run->d0];
         run->shares_last = written[last];

@@ -14,8 +14,18 @@
  * awake, none is missed). Two cover an axial run joined to something at
  * both ends. */
 #define GRN_RUN_PINS 3
-/* Most intervals grn__run_intervals() returns: the window and the pins. */
-#define GRN_RUN_INTERVALS (GRN_RUN_PINS + 1)
+/* Awake windows kept per run (sleep.c): one per wave, such as two waves
+ * running toward each other. A grain woken away from every window opens
+ * a window of its own while there is room, and otherwise joins the nearest
+ * one (the grains in between wake too: more stay awake, none is missed). */
+#define GRN_RUN_WINDOWS 3
+/* Most intervals grn__run_intervals() returns: the windows and the pins. */
+#define GRN_RUN_INTERVALS (GRN_RUN_WINDOWS + GRN_RUN_PINS)
+
+/* Awake grains lo .. hi of a run (a closed interval, never empty). */
+typedef struct grn__window {
+    size_t lo, hi;
+} grn__window;
 
 /* Pinned grains lo .. hi of a run (a closed interval), part of hub `hub`
  * (sleep.c), awake or asleep with it. */
@@ -53,12 +63,13 @@ typedef struct grn__run {
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
     double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
     /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
-     * window lo .. hi (empty when lo > hi), which grows and shrinks with the
-     * motion (sleep.c), and the pinned intervals pins[0 .. n_pins-1]
-     * (sorted, apart), which touch contacts outside the run and sleep only
-     * with their hub (sleep.c). grn__run_intervals() merges the window with
-     * the awake pins. */
-    size_t lo, hi;
+     * windows win[0 .. n_win-1] (sorted, with a grain outside them between
+     * two), which grow, shrink and split with the motion (sleep.c), and the
+     * pinned intervals pins[0 .. n_pins-1] (sorted, apart), which touch
+     * contacts outside the run and sleep only with their hub (sleep.c).
+     * grn__run_intervals() merges the windows with the awake pins. */
+    grn__window win[GRN_RUN_WINDOWS];
+    size_t n_win;
     grn__pin pins[GRN_RUN_PINS];
     size_t n_pins;
 } grn__run;
@@ -80,23 +91,22 @@ static inline size_t grn__append_interval(size_t *iv, size_t n, size_t lo, size_
 /* The awake grains of a run as at most GRN_RUN_INTERVALS disjoint intervals
  * [iv[2k], iv[2k+1]] (grain indices in the run, inclusive), sorted, merged
  * where they touch, so that every contact between two awake grains lies
- * inside one interval. Called for every run at every step: the window is
- * placed among the (sorted) pins in one pass. */
+ * inside one interval: the (sorted) windows and awake pins merged in one
+ * pass. */
 static inline size_t grn__run_intervals(const grn__run *r, size_t iv[2 * GRN_RUN_INTERVALS])
 {
-    size_t n = 0;
-    int window = r->lo <= r->hi;
+    size_t n = 0, w = 0;
     for (size_t p = 0; p < r->n_pins; p++) {
         const grn__pin *pin = &r->pins[p];
         if (!pin->awake)
             continue;
-        if (window && r->lo < pin->lo) {
-            n = grn__append_interval(iv, n, r->lo, r->hi);
-            window = 0;
-        }
+        for (; w < r->n_win && r->win[w].lo < pin->lo; w++)
+            n = grn__append_interval(iv, n, r->win[w].lo, r->win[w].hi);
         n = grn__append_interval(iv, n, pin->lo, pin->hi);
     }
-    return window ? grn__append_interval(iv, n, r->lo, r->hi) : n;
+    for (; w < r->n_win; w++)
+        n = grn__append_interval(iv, n, r->win[w].lo, r->win[w].hi);
+    return n;
 }
 
 /* A window edge (sleep.c): the contact k0 of run `run` that joins an awake
@@ -214,6 +224,7 @@ struct grn_sim {
     const double *last_a; /* accelerations of the last force evaluation */
     unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
     unsigned settle_countdown;     /* steps to the next look for sleepers */
+    int carve_pending;             /* the next look splits windows (sleep.c) */
 
     grn__observer *observers;
     size_t n_observers, cap_observers;

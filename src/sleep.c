@@ -2,10 +2,16 @@
  * Sleeping grains (see sleep.h).
  *
  * A grain of a run (its one dof in the axial model, its two in the planar
- * one) may sleep when it sits at an edge of its run's awake window, its
- * contact into the window is open by more than twice the distance the two
- * grains can close in one step, and it does not approach its sleeping
- * neighbour on the other side. Its acceleration is then exactly zero, so
+ * one) may sleep when it sits at an edge of one of its run's awake windows,
+ * its contact into the window is open by more than twice the distance the
+ * two grains can close in one step, and it does not approach its sleeping
+ * neighbour on the other side. A run keeps up to GRN_RUN_WINDOWS windows,
+ * one per wave: a grain woken next to a window joins it, one woken
+ * elsewhere (next to a junction's pinned grains, say) opens a window of its
+ * own while there is room, and windows that meet merge. After a reset every
+ * window spans its run, and the first look also splits it around its
+ * longest quiet stretch (CARVE_MIN_GRAINS or more grains that may sleep
+ * together), so that a chain struck at both ends sleeps between its waves. Its acceleration is then exactly zero, so
  * dense stepping would only move it along a straight line: asleep, it keeps
  * its velocity and its position is brought up to date when needed
  * (q + v (t - t_sleep)). In the plane, "does not approach" means the
@@ -56,6 +62,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -70,6 +77,8 @@
 #define SETTLE_EVERY 16u      /* steps between looks for grains to put to sleep */
 #define ROUNDING_ULPS 1024.0  /* overlaps within this many roundings of the displacements
                                * count as open for sleeping (file comment) */
+#define CARVE_MIN_GRAINS 16u  /* a window splits around no fewer quiet grains (each split
+                               * adds two edges to check and an interval to loop over) */
 
 /* s->asleep[d]: awake, asleep in free flight (or at rest), asleep still */
 enum { DOF_AWAKE = 0, DOF_FLYING = 1, DOF_STILL = 2 };
@@ -146,6 +155,7 @@ int grn__sleep_setup(grn_sim *s)
     /* at most GRN_RUN_INTERVALS intervals per run, two edges each */
     s->edges = malloc((2 * GRN_RUN_INTERVALS * s->n_runs + 1) * sizeof *s->edges);
     s->edges_dirty = 1;
+    s->carve_pending = 1;
     s->active_runs = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
     s->run_n_iv = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
     s->run_iv = malloc((s->n_runs ? s->n_runs : 1) * 2 * GRN_RUN_INTERVALS * sizeof(size_t));
@@ -489,9 +499,14 @@ static int hub_contacts_apart(const grn_sim *s, const grn__hub *hub)
     return 1;
 }
 
+static int in_window(const grn__window *w, size_t k) { return k >= w->lo && k <= w->hi; }
+
 static int awake(const grn__run *r, size_t k)
 {
-    return (k >= r->lo && k <= r->hi) || pinned(r, k);
+    for (size_t w = 0; w < r->n_win; w++)
+        if (in_window(&r->win[w], k))
+            return 1;
+    return pinned(r, k);
 }
 
 /* Whether contact k of run r, between a pin and its neighbour `other` (a
@@ -511,8 +526,9 @@ static int pin_side_apart(const grn_sim *s, const grn__run *r, size_t k, size_t 
  * the contacts to their neighbours (pin_side_apart()). */
 static int pin_apart(const grn_sim *s, const grn__run *r, const grn__pin *p)
 {
-    if (r->lo <= r->hi && r->lo <= p->hi && r->hi >= p->lo)
-        return 0;
+    for (size_t w = 0; w < r->n_win; w++)
+        if (r->win[w].lo <= p->hi && r->win[w].hi >= p->lo)
+            return 0;
     for (size_t k = p->lo; k < p->hi; k++)
         if (run_overlap(s, r, k) > open_overlap(s, r, k) || approaching(s, r, k))
             return 0;
@@ -570,9 +586,10 @@ void grn__sleep_forget(grn_sim *s)
     s->n_flyers = 0;
     s->sleep_ke = 0.0;
     for (size_t r = 0; r < s->n_runs; r++) {
-        s->runs[r].lo = 0;
-        s->runs[r].hi = s->runs[r].count;
+        s->runs[r].win[0] = (grn__window){0, s->runs[r].count};
+        s->runs[r].n_win = 1;
     }
+    s->carve_pending = 1; /* the first look splits the windows around quiet stretches */
     windows_changed(s);
 }
 
@@ -582,23 +599,73 @@ void grn__sleep_wake_all(grn_sim *s)
     grn__sleep_forget(s);
 }
 
-/* Wake grain k of run r and let the window cover it: the window becomes the
- * hull of itself and k, and the grains in between (asleep, at rest or in
- * free flight) wake too. */
+/* Remove window w of run r. */
+static void drop_window(grn__run *r, size_t w)
+{
+    memmove(&r->win[w], &r->win[w + 1], (r->n_win - w - 1) * sizeof r->win[0]);
+    r->n_win--;
+}
+
+/* Insert window [lo, hi] at position w of run r (there is room). */
+static void insert_window(grn__run *r, size_t w, size_t lo, size_t hi)
+{
+    memmove(&r->win[w + 1], &r->win[w], (r->n_win - w) * sizeof r->win[0]);
+    r->win[w] = (grn__window){lo, hi};
+    r->n_win++;
+}
+
+/* Join the windows of run r that touch or overlap. */
+static void merge_windows(grn__run *r)
+{
+    for (size_t w = 0; w + 1 < r->n_win;) {
+        if (r->win[w].hi + 1 < r->win[w + 1].lo) {
+            w++;
+            continue;
+        }
+        if (r->win[w + 1].hi > r->win[w].hi)
+            r->win[w].hi = r->win[w + 1].hi;
+        drop_window(r, w + 1);
+    }
+}
+
+/* The window of run r that grain k joins: one that holds it or ends next
+ * to it; else a new one, [k, k], while there is room; else the nearest. */
+static grn__window *window_taking(grn__run *r, size_t k)
+{
+    size_t nearest = 0, nearest_gap = SIZE_MAX, at = r->n_win;
+    for (size_t w = 0; w < r->n_win; w++) {
+        const grn__window *x = &r->win[w];
+        const size_t gap = k < x->lo ? x->lo - k : k > x->hi ? k - x->hi : 0;
+        if (gap <= 1)
+            return &r->win[w];
+        if (gap < nearest_gap) {
+            nearest_gap = gap;
+            nearest = w;
+        }
+        if (at == r->n_win && k < x->lo)
+            at = w;
+    }
+    if (r->n_win == GRN_RUN_WINDOWS)
+        return &r->win[nearest];
+    insert_window(r, at, k, k);
+    return &r->win[at];
+}
+
+/* Wake grain k of run r and let a window cover it (window_taking()): the
+ * window becomes the hull of itself and k, and the grains in between
+ * (asleep, at rest or in free flight) wake too. */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 {
     const grn__pin *pin = pin_holding(r, k, 1);
     if (pin && !pin->awake)
         wake_hub(s, pin->hub);
-    size_t lo = k, hi = k;
-    if (r->lo <= r->hi) {
-        lo = r->lo < k ? r->lo : k;
-        hi = r->hi > k ? r->hi : k;
-    }
+    grn__window *w = window_taking(r, k);
+    const size_t lo = w->lo < k ? w->lo : k, hi = w->hi > k ? w->hi : k;
     for (size_t j = lo; j <= hi; j++)
         wake_grain(s, r, j);
-    r->lo = lo;
-    r->hi = hi;
+    w->lo = lo;
+    w->hi = hi;
+    merge_windows(r);
 }
 
 /* Wake the sleeping neighbour behind contact k of run r; a contact already
@@ -710,38 +777,109 @@ static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
     return 1;
 }
 
-/* The pinned dofs are awake on their own: a window edge inside a pin moves
- * past it, so that the window can leave the pins behind (a pin inside the
- * window stays inside). */
-static void window_off_pins(grn__run *r)
+/* The pinned dofs are awake on their own: an edge of window w inside a pin
+ * moves past it, so that the window can leave the pins behind (a pin inside
+ * the window stays inside); 0 when nothing of the window is left. */
+static int window_off_pins(const grn__run *r, grn__window *w)
 {
     const grn__pin *p;
-    while (r->lo <= r->hi && (p = pin_holding(r, r->lo, 0)) != NULL)
-        r->lo = p->hi + 1;
-    while (r->lo <= r->hi && (p = pin_holding(r, r->hi, 0)) != NULL) {
-        if (p->lo == 0 || p->lo - 1 < r->lo)
-            r->lo = r->hi + 1;
-        else
-            r->hi = p->lo - 1;
+    while ((p = pin_holding(r, w->lo, 0)) != NULL) {
+        if (p->hi >= w->hi)
+            return 0;
+        w->lo = p->hi + 1;
     }
+    while ((p = pin_holding(r, w->hi, 0)) != NULL) {
+        if (p->lo <= w->lo)
+            return 0;
+        w->hi = p->lo - 1;
+    }
+    return 1;
 }
 
-static int settle_run(grn_sim *s, grn__run *r)
+/* Put the edge grains of window w to sleep while they may; 0 when the
+ * whole window fell asleep. */
+static int shrink_window(grn_sim *s, grn__run *r, grn__window *w, int *status)
 {
-    window_off_pins(r);
-    while (r->lo <= r->hi && may_sleep(s, r, r->lo)) {
-        if (put_grain_to_sleep(s, r, r->lo) != GRN_OK)
-            return GRN_ENOMEM;
-        r->lo++;
-    }
-    while (r->lo <= r->hi && may_sleep(s, r, r->hi)) {
-        if (put_grain_to_sleep(s, r, r->hi) != GRN_OK)
-            return GRN_ENOMEM;
-        if (r->hi == r->lo) {
-            r->lo = r->hi + 1;
-            break;
+    while (may_sleep(s, r, w->lo)) {
+        if (put_grain_to_sleep(s, r, w->lo) != GRN_OK) {
+            *status = GRN_ENOMEM;
+            return 1;
         }
-        r->hi--;
+        if (w->lo == w->hi)
+            return 0;
+        w->lo++;
+    }
+    while (may_sleep(s, r, w->hi)) {
+        if (put_grain_to_sleep(s, r, w->hi) != GRN_OK) {
+            *status = GRN_ENOMEM;
+            return 1;
+        }
+        if (w->hi == w->lo) /* the lower edge may sleep once its neighbour does */
+            return 0;
+        w->hi--;
+    }
+    return 1;
+}
+
+/* The longest stretch a .. b strictly inside window w of run r whose
+ * grains may sleep together: each may sleep next to awake neighbours
+ * (may_sleep()), and no two neighbours in it draw closer (asleep, their
+ * contact is not looked at). 0 when there is none of CARVE_MIN_GRAINS. */
+static int quiet_stretch(const grn_sim *s, const grn__run *r, const grn__window *w, size_t *a,
+                         size_t *b)
+{
+    size_t best = 0, start = 0, len = 0;
+    for (size_t k = w->lo + 1; k < w->hi; k++) {
+        if (!may_sleep(s, r, k)) {
+            len = 0;
+            continue;
+        }
+        if (len > 0 && approaching(s, r, k - 1))
+            len = 0;
+        if (len++ == 0)
+            start = k;
+        if (len > best) {
+            best = len;
+            *a = start;
+            *b = k;
+        }
+    }
+    return best >= CARVE_MIN_GRAINS;
+}
+
+/* Split window w of run r around a quiet stretch inside it, when there is
+ * room for one more window: at the first look after every window was set to
+ * a whole run (grn__sleep_forget()), so that a chain struck at both ends,
+ * or anywhere inside, sleeps between its waves. */
+static int carve_window(grn_sim *s, grn__run *r, size_t w)
+{
+    size_t a, b;
+    if (r->n_win == GRN_RUN_WINDOWS || !quiet_stretch(s, r, &r->win[w], &a, &b))
+        return GRN_OK;
+    if (reserve_flyers(s, r->stride * (b - a + 1)) != GRN_OK)
+        return GRN_ENOMEM;
+    for (size_t k = a; k <= b; k++)
+        put_grain_to_sleep(s, r, k); /* cannot fail: the flyers have room */
+    insert_window(r, w + 1, b + 1, r->win[w].hi);
+    r->win[w].hi = a - 1;
+    return GRN_OK;
+}
+
+/* Windows shrink from their edges at every look, and split around a quiet
+ * stretch at the first look after a reset (a scan of the whole window). */
+static int settle_run(grn_sim *s, grn__run *r, int carve)
+{
+    for (size_t w = 0; w < r->n_win;) {
+        int status = GRN_OK;
+        if (!window_off_pins(r, &r->win[w]) || !shrink_window(s, r, &r->win[w], &status)) {
+            drop_window(r, w);
+            continue;
+        }
+        if (status == GRN_OK && carve)
+            status = carve_window(s, r, w);
+        if (status != GRN_OK)
+            return status;
+        w++;
     }
     return GRN_OK;
 }
@@ -749,13 +887,15 @@ static int settle_run(grn_sim *s, grn__run *r)
 int grn__sleep_settle(grn_sim *s)
 {
     s->settle_countdown = SETTLE_EVERY;
+    const int carve = s->carve_pending;
+    s->carve_pending = 0;
     /* settling only puts to sleep: with the lists up to date, what is
      * asleep now stays asleep, and only the listed parts are looked at */
     const int listed = !s->ranges_dirty;
     const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
     const size_t n_hubs = listed ? s->n_awake_hubs : s->n_hubs;
     for (size_t k = 0; k < n_runs; k++)
-        if (settle_run(s, &s->runs[listed ? s->active_runs[k] : k]) != GRN_OK)
+        if (settle_run(s, &s->runs[listed ? s->active_runs[k] : k], carve) != GRN_OK)
             return GRN_ENOMEM;
     /* after the windows: a hub sleeps only when no window reaches its pins */
     for (size_t k = 0; k < n_hubs; k++) {

@@ -505,42 +505,120 @@ static grn_network *make_comb(size_t n, const size_t *at, size_t n_at, size_t n_
     return net;
 }
 
-/* Chain `struck` of net struck, stepped to t_end with velocity Verlet in `calls`
- * calls, dense and sleeping: no more than max_awake dofs awake at the end
- * of any call, no late wake, and the states as close as those of a dense
- * run whose striker starts one coordinate rounding away (collisions at the
- * junctions amplify roundings: check_y_scenes()). */
+/* Dense, sleeping and nudged runs (sims[0 .. 2], started alike, the nudged
+ * one with its striker one coordinate rounding away) stepped to t_end with
+ * velocity Verlet at dt in `calls` calls: no more than max_awake dofs awake
+ * at the end of any call, no late wake, and the sleeping state as close to
+ * the dense one as the nudged one is (collisions at the junctions amplify
+ * roundings: check_y_scenes()). Destroys the runs. */
+static void runs_against_dense(grn_sim *sims[3], double dt, double t_end, int calls,
+                               size_t max_awake)
+{
+    for (int c = 1; c <= calls; c++) {
+        for (int k = 0; k < 3; k++)
+            assert_int_equal(grn_sim_advance_to(sims[k], t_end * c / calls), GRN_OK);
+        if (awake_now(sims[1]) > max_awake)
+            fail_msg("%zu dofs awake at %g s", awake_now(sims[1]), t_end * c / calls);
+    }
+    double dv_nudge, du_nudge;
+    state_difference(sims[0], sims[2], &dv_nudge, &du_nudge);
+    assert_same_state(sims[0], sims[1], t_end / dt, dv_nudge, du_nudge);
+    if (sims[1]->late_wakes != 0)
+        fail_msg("%llu late wakes", sims[1]->late_wakes);
+    for (int k = 0; k < 3; k++)
+        grn_sim_destroy(sims[k]);
+}
+
+/* Move grain g of the nudged run one coordinate rounding of the network's
+ * extent along axis. */
+static void nudge_grain(const grn_network *net, grn_sim *nudged, size_t g, const double axis[2])
+{
+    size_t n;
+    assert_int_equal(grn_network_grain_count(net, &n), GRN_OK);
+    const double extent = (double)n * TU_DIAMETER;
+    const double nudge[2] = {DBL_EPSILON * extent * axis[0], DBL_EPSILON * extent * axis[1]};
+    assert_int_equal(grn_sim_set_displacement(nudged, g, nudge), GRN_OK);
+}
+
+/* Chain `struck` of net struck (runs_against_dense()). */
 static void network_against_dense(const grn_network *net, size_t struck, grn_model model,
                                   double t_end, int calls, size_t max_awake)
 {
     const double dt = 1e-9;
-    grn_sim *dense = make_model_sim(net, model, grn_integrator_verlet, dt, 0);
-    grn_sim *sleepy = make_model_sim(net, model, grn_integrator_verlet, dt, 1);
-    grn_sim *nudged = make_model_sim(net, model, grn_integrator_verlet, dt, 0);
-    grn_sim *sims[3] = {dense, sleepy, nudged};
-    for (int k = 0; k < 3; k++)
+    grn_sim *sims[3];
+    for (int k = 0; k < 3; k++) {
+        sims[k] = make_model_sim(net, model, grn_integrator_verlet, dt, k == 1);
         assert_int_equal(grn_sim_strike_chain(sims[k], struck, VIMP), GRN_OK);
-    size_t striker, n, n_struck;
+    }
+    size_t striker, n_struck;
     double axis[2];
     assert_int_equal(grn_chain_layout(net, struck, &n_struck, axis), GRN_OK);
     assert_int_equal(grn_chain_grain(net, struck, n_struck, &striker), GRN_OK);
-    assert_int_equal(grn_network_grain_count(net, &n), GRN_OK);
-    const double extent = (double)n * TU_DIAMETER;
-    const double nudge[2] = {DBL_EPSILON * extent * axis[0], DBL_EPSILON * extent * axis[1]};
-    assert_int_equal(grn_sim_set_displacement(nudged, striker, nudge), GRN_OK);
-    for (int c = 1; c <= calls; c++) {
-        for (int k = 0; k < 3; k++)
-            assert_int_equal(grn_sim_advance_to(sims[k], t_end * c / calls), GRN_OK);
-        if (awake_now(sleepy) > max_awake)
-            fail_msg("%zu dofs awake at %g s", awake_now(sleepy), t_end * c / calls);
-    }
-    double dv_nudge, du_nudge;
-    state_difference(dense, nudged, &dv_nudge, &du_nudge);
-    assert_same_state(dense, sleepy, t_end / dt, dv_nudge, du_nudge);
-    if (sleepy->late_wakes != 0)
-        fail_msg("%llu late wakes", sleepy->late_wakes);
+    nudge_grain(net, sims[2], striker, axis);
+    runs_against_dense(sims, dt, t_end, calls, max_awake);
+}
+
+/* Grains struck[0 .. n-1] of net set moving at VIMP along their chains'
+ * axes, inward from where they sit (sign[k] = +1: toward the chain's last
+ * grain), the nudged run's first striker moved (runs_against_dense()). */
+static void strikes_against_dense(const grn_network *net, const size_t *chain,
+                                  const size_t *grain, const double *sign, size_t n,
+                                  double t_end, int calls, size_t max_awake)
+{
+    const double dt = 1e-9;
+    grn_sim *sims[3];
+    double first_axis[2] = {0.0, 0.0};
+    size_t first = 0;
     for (int k = 0; k < 3; k++)
-        grn_sim_destroy(sims[k]);
+        sims[k] = make_model_sim(net, GRN_MODEL_AXIAL, grn_integrator_verlet, dt, k == 1);
+    for (size_t j = 0; j < n; j++) {
+        size_t g;
+        double axis[2];
+        assert_int_equal(grn_chain_layout(net, chain[j], NULL, axis), GRN_OK);
+        assert_int_equal(grn_chain_grain(net, chain[j], grain[j], &g), GRN_OK);
+        const double v[2] = {sign[j] * VIMP * axis[0], sign[j] * VIMP * axis[1]};
+        for (int k = 0; k < 3; k++)
+            assert_int_equal(grn_sim_set_velocity(sims[k], g, v), GRN_OK);
+        if (j == 0) {
+            first = g;
+            first_axis[0] = axis[0];
+            first_axis[1] = axis[1];
+        }
+    }
+    nudge_grain(net, sims[2], first, first_axis);
+    runs_against_dense(sims, dt, t_end, calls, max_awake);
+}
+
+/* A chain struck at both ends carries two waves toward each other. Each
+ * keeps a window of its own and the grains between them sleep (the first
+ * look splits the whole-chain window around them): no more than the two
+ * waves' grains are awake at ten looks before they meet (with one window
+ * per run, or without the split, all 200 grains stay awake). */
+static void test_waves_from_both_ends_sleep_apart(void **state)
+{
+    (void)state;
+    const size_t n = 200;
+    grn_network *net = make_chain(n);
+    const size_t chain[2] = {0, 0}, grain[2] = {1, n};
+    const double sign[2] = {1.0, -1.0};
+    strikes_against_dense(net, chain, grain, sign, 2, 1.5e-4, 10, 40);
+    grn_network_destroy(net);
+}
+
+/* Waves from both free ends of three chains joined by two junctions enter
+ * the middle chain from both its ends: the grain woken next to the second
+ * junction opens a window of its own, and the middle chain's grains between
+ * the waves sleep. At most 32 dofs are awake at 40 looks in 0.1 ms; when a
+ * grain woken away from the window joins it instead, up to 48 (the whole
+ * middle chain). */
+static void test_waves_into_a_chain_from_both_ends_keep_apart(void **state)
+{
+    (void)state;
+    grn_network *net = make_zigzag(3, 30);
+    const size_t chain[2] = {0, 2}, grain[2] = {1, 30};
+    const double sign[2] = {1.0, -1.0};
+    strikes_against_dense(net, chain, grain, sign, 2, 1e-4, 40, 36);
+    grn_network_destroy(net);
 }
 
 /* A wave through two junctions (axial model; the last chain struck at its
@@ -827,6 +905,8 @@ int main(void)
         cmocka_unit_test(test_free_flight_is_exact),
         cmocka_unit_test(test_planar_free_flight_is_exact),
         cmocka_unit_test(test_planar_loops_agree_bit_for_bit),
+        cmocka_unit_test(test_waves_from_both_ends_sleep_apart),
+        cmocka_unit_test(test_waves_into_a_chain_from_both_ends_keep_apart),
         cmocka_unit_test(test_chain_tail_sleeps_behind_the_wave),
         cmocka_unit_test(test_still_grain_stays_put),
         cmocka_unit_test(test_chain_between_two_junctions_sleeps),
