@@ -212,8 +212,8 @@ int main(int argc, char **argv)
     else
         printf("%zu-grain chains joined by junctions, axial model, struck at %s, %.2g ms "
                "of velocity Verlet at dt = 1 ns\n%9s %7s %9s %10s %8s %12s %14s %9s\n",
-               o.n, o.both_ends ? "both ends" : "one end", 1e3 * o.t_end, "junctions", "dofs", "awake(T)", "awake mean", "reached",
-               "dense ns/st", "sleeping ns/st", "speed-up");
+               o.n, o.both_ends ? "both ends" : "one end", 1e3 * o.t_end, "junctions", "dofs",
+               "awake(T)", "awake mean", "reached", "dense ns/st", "sleeping ns/st", "speed-up");
     for (size_t k = 0; k < o.n_sizes; k++) {
         const result r = measure(o.sizes[k], &o);
         if (o.csv)

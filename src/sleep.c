@@ -11,8 +11,10 @@
  * own while there is room, and windows that meet merge. After a reset every
  * window spans its run, and the first look also splits it around its
  * longest quiet stretch (CARVE_MIN_GRAINS or more grains that may sleep
- * together), so that a chain struck at both ends sleeps between its waves. Its acceleration is then exactly zero, so
- * dense stepping would only move it along a straight line: asleep, it keeps
+ * together), so that a chain struck at both ends sleeps between its waves.
+ *
+ * A grain that may sleep has an acceleration of exactly zero, so dense
+ * stepping would only move it along a straight line: asleep, it keeps
  * its velocity and its position is brought up to date when needed
  * (q + v (t - t_sleep)). In the plane, "does not approach" means the
  * distance of the two centres does not shrink now; two points in free
@@ -796,29 +798,29 @@ static int window_off_pins(const grn__run *r, grn__window *w)
     return 1;
 }
 
-/* Put the edge grains of window w to sleep while they may; 0 when the
- * whole window fell asleep. */
-static int shrink_window(grn_sim *s, grn__run *r, grn__window *w, int *status)
+/* Put the edge grains of window w to sleep while they may; *empty when
+ * the whole window fell asleep. */
+static int shrink_window(grn_sim *s, grn__run *r, grn__window *w, int *empty)
 {
     while (may_sleep(s, r, w->lo)) {
-        if (put_grain_to_sleep(s, r, w->lo) != GRN_OK) {
-            *status = GRN_ENOMEM;
-            return 1;
+        if (put_grain_to_sleep(s, r, w->lo) != GRN_OK)
+            return GRN_ENOMEM;
+        if (w->lo == w->hi) {
+            *empty = 1;
+            return GRN_OK;
         }
-        if (w->lo == w->hi)
-            return 0;
         w->lo++;
     }
     while (may_sleep(s, r, w->hi)) {
-        if (put_grain_to_sleep(s, r, w->hi) != GRN_OK) {
-            *status = GRN_ENOMEM;
-            return 1;
+        if (put_grain_to_sleep(s, r, w->hi) != GRN_OK)
+            return GRN_ENOMEM;
+        if (w->hi == w->lo) { /* the lower edge may sleep once its neighbour does */
+            *empty = 1;
+            return GRN_OK;
         }
-        if (w->hi == w->lo) /* the lower edge may sleep once its neighbour does */
-            return 0;
         w->hi--;
     }
-    return 1;
+    return GRN_OK;
 }
 
 /* The longest stretch a .. b strictly inside window w of run r whose
@@ -870,15 +872,15 @@ static int carve_window(grn_sim *s, grn__run *r, size_t w)
 static int settle_run(grn_sim *s, grn__run *r, int carve)
 {
     for (size_t w = 0; w < r->n_win;) {
-        int status = GRN_OK;
-        if (!window_off_pins(r, &r->win[w]) || !shrink_window(s, r, &r->win[w], &status)) {
+        int empty = !window_off_pins(r, &r->win[w]);
+        if (!empty && shrink_window(s, r, &r->win[w], &empty) != GRN_OK)
+            return GRN_ENOMEM;
+        if (empty) {
             drop_window(r, w);
             continue;
         }
-        if (status == GRN_OK && carve)
-            status = carve_window(s, r, w);
-        if (status != GRN_OK)
-            return status;
+        if (carve && carve_window(s, r, w) != GRN_OK)
+            return GRN_ENOMEM;
         w++;
     }
     return GRN_OK;
