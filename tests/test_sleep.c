@@ -593,15 +593,15 @@ static void strikes_against_dense(const grn_network *net, const size_t *chain,
  * keeps a window of its own and the grains between them sleep (the first
  * look splits the whole-chain window around them): no more than the two
  * waves' grains are awake at ten looks before they meet (with one window
- * per run, or without the split, all 200 grains stay awake). */
+ * per run, or without the split, all 100 grains stay awake). */
 static void test_waves_from_both_ends_sleep_apart(void **state)
 {
     (void)state;
-    const size_t n = 200;
+    const size_t n = 100;
     grn_network *net = make_chain(n);
     const size_t chain[2] = {0, 0}, grain[2] = {1, n};
     const double sign[2] = {1.0, -1.0};
-    strikes_against_dense(net, chain, grain, sign, 2, 1.5e-4, 10, 40);
+    strikes_against_dense(net, chain, grain, sign, 2, 6e-5, 10, 40);
     grn_network_destroy(net);
 }
 
