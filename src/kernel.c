@@ -32,6 +32,15 @@
 #define CLOSED_LOOP_MIN 8
 /* Contacts tested together for "all open" by the dense Hertz loop. */
 #define HERTZ_GROUP 8
+/* Dense stepping without 8-wide vectors: a run whose last grouped
+ * evaluation found more than this share of its groups with a closed
+ * contact takes the two-pass loop, which gives the same bits, and the
+ * grouped loop looks again every REGROUP_EVERY evaluations. On a chain of
+ * 152 grains with AVX2 (bench_awake) a dense step cost 1.07 ns per grain
+ * with every contact open and 3.35 with every one closed, the two-pass
+ * loop 1.55 either way: it pays above about a quarter closed. */
+#define CLOSED_SHARE 0.25
+#define REGROUP_EVERY 64u
 
 static size_t min_size(size_t a, size_t b) { return a < b ? a : b; }
 
@@ -226,13 +235,14 @@ static double run_forces_batched(grn_sim *s, const grn__run *r, size_t lo, size_
  * contact takes branch-free square roots, so that the mixed pattern behind
  * a wave (gaps opening and closing) costs no branch mispredictions. */
 static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi,
-                               const double *restrict q, double *restrict a)
+                               const double *restrict q, double *restrict a,
+                               size_t *closed_groups)
 {
     const double *restrict qr = q + r->d0;
     double *restrict ar = a + r->d0;
     const double z0 = r->z0, im = r->im, zf = r->z_open;
     double f_behind = 0.0;
-    size_t m = lo;
+    size_t m = lo, closed = 0;
     /* groups of HERTZ_GROUP contacts: one test per group for "all open",
      * branch-free square roots inside a group that has a closed contact */
     for (; m + HERTZ_GROUP <= hi; m += HERTZ_GROUP) {
@@ -249,6 +259,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
             f_behind = 0.0;
             continue;
         }
+        closed++;
         for (size_t j = 0; j < HERTZ_GROUP; j++) {
             const double zp = open_below(z[j], zf);
             const double f = k * zp * sqrt(zp);
@@ -262,6 +273,7 @@ static double run_forces_hertz(const grn__run *r, double k, size_t lo, size_t hi
         ar[m] = (f_behind - f) * im;
         f_behind = f;
     }
+    *closed_groups = closed;
     return f_behind;
 }
 
@@ -301,8 +313,19 @@ static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, s
  * grn__run_intervals()) from the contacts between them; the contacts to
  * sleeping neighbours are open (sleep.c). An end dof shared with another
  * run is added to rather than set. */
-static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
-                            const double *q, double *a)
+/* Whether the Hertz forces of contacts lo .. hi-1 of run r take the
+ * two-pass loop: the awake windows of sleeping grains, every run where the
+ * vectors are 8 wide, and a dense run mostly closed at its last grouped
+ * evaluation (CLOSED_SHARE), but for every REGROUP_EVERY-th evaluation. */
+static int two_pass_hertz(const grn_sim *s, const grn__run *r, size_t lo, size_t hi)
+{
+    if (hi - lo < CLOSED_LOOP_MIN)
+        return 0;
+    return s->sleeping || s->wide_vectors || (r->mostly_closed && s->evals % REGROUP_EVERY != 0);
+}
+
+static void interval_forces(grn_sim *s, grn__run *r, size_t lo, size_t hi, const double *q,
+                            double *a)
 {
     const size_t first = r->d0 + lo, last = r->d0 + hi;
     const int add_first = r->shares_first && lo == 0;
@@ -315,11 +338,13 @@ static void interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
     }
     const grn_force_law *law = &s->laws[r->law];
     double carry;
-    if (law->type == grn_force_hertz && r->uniform)
-        carry = (s->sleeping || s->wide_vectors) && hi - lo >= CLOSED_LOOP_MIN
-                    ? run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a)
-                    : run_forces_hertz(r, law->params[0], lo, hi, q, a);
-    else
+    if (law->type == grn_force_hertz && r->uniform && two_pass_hertz(s, r, lo, hi)) {
+        carry = run_forces_hertz_closed(s, r, law->params[0], lo, hi, q, a);
+    } else if (law->type == grn_force_hertz && r->uniform) {
+        size_t closed;
+        carry = run_forces_hertz(r, law->params[0], lo, hi, q, a, &closed);
+        r->mostly_closed = (double)closed > CLOSED_SHARE * (double)((hi - lo) / HERTZ_GROUP);
+    } else
         carry = run_forces_batched(s, r, lo, hi, q, a);
     double a_last = carry * s->im[last];
     a[last] = add_last ? a[last] + a_last : a_last;
@@ -516,7 +541,7 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
  * date: sleep.c), computed otherwise. */
 static void run_forces(grn_sim *s, size_t run, int cached, const double *q, double *a)
 {
-    const grn__run *r = &s->runs[run];
+    grn__run *r = &s->runs[run];
     size_t own[2 * GRN_RUN_INTERVALS];
     const size_t *iv = cached ? s->run_iv + 2 * GRN_RUN_INTERVALS * run : own;
     const size_t n = cached ? s->run_n_iv[run] : grn__run_intervals(r, own);
@@ -682,6 +707,7 @@ static void hub_part(const grn_sim *s, int listed, size_t k, const size_t **dofs
 void grn__kernel_accel(grn_sim *s, const double *q, double *a)
 {
     s->last_a = a;
+    s->evals++;
     const int listed = s->sleeping && !s->ranges_dirty;
     const int cached = !s->sleeping || !s->ranges_dirty;
     const size_t parts = s->n_hubs_asleep == 0 ? 1 : listed ? s->n_awake_hubs : s->n_hubs;

@@ -62,6 +62,7 @@ typedef struct grn__run {
     double z0, im;    /* the uniform values */
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
     double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
+    int mostly_closed; /* dense: most contacts were closed at the last grouped look (kernel.c) */
     /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
      * windows win[0 .. n_win-1] (sorted, with a grain outside them between
      * two), which grow, shrink and split with the motion (sleep.c), and the
@@ -222,6 +223,7 @@ struct grn_sim {
     size_t n_hubs, n_hubs_asleep;
     size_t *hub_dofs, *hub_general, *hub_pins;
     const double *last_a; /* accelerations of the last force evaluation */
+    unsigned evals;       /* force evaluations, counted modulo 2^32 (kernel.c) */
     unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
     unsigned settle_countdown;     /* steps to the next look for sleepers */
     int carve_pending;             /* the next look splits windows (sleep.c) */

@@ -302,36 +302,35 @@ static void test_planar_y_scenes_sleeping_match_dense(void **state)
     check_y_scenes(GRN_MODEL_PLANAR, 85.0);
 }
 
-/* The two planar Hertz loops agree bit for bit: the awake window of
- * sleeping grains takes the vectorised one, dense stepping the branching
- * one (where the vectors are 8 wide dense stepping takes the vectorised one
- * too). A 24-grain planar chain with every grain moving, its contacts
- * closed and open, compressed along and across the axis, stepped 12 times
- * both ways: every displacement and velocity has the same bits (checked to
- * fail when the vectorised loop's force is one rounding larger). */
-static void test_planar_loops_agree_bit_for_bit(void **state)
+/* An n-grain chain with every grain moving, its contacts closed and open,
+ * compressed along (and in the plane across) the axis, stepped `steps`
+ * times densely and with sleeping grains, all of them awake in one window:
+ * every displacement, velocity and acceleration must have the same bits
+ * (the accelerations show a force one rounding off, which the velocities
+ * mostly round away). */
+static void check_hertz_loops_agree(grn_model model, size_t n, unsigned long long steps)
 {
-    (void)state;
-    const size_t n = 24;
+    const int planar = model == GRN_MODEL_PLANAR;
     grn_network *net = make_chain(n);
-    grn_sim *sims[2] = {make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 0),
-                        make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 1)};
+    grn_sim *sims[2] = {make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0),
+                        make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1)};
     for (size_t g = 0; g < n; g++) {
         /* the end contacts pressed by 5e-7 m, so that no end grain flies off */
         const size_t inner = g == 0 ? 1 : g == n - 1 ? n - 2 : g;
         const double x = (double)inner, press = g == 0 ? 5e-7 : g == n - 1 ? -5e-7 : 0.0;
-        const double u[2] = {1e-6 * sin(1.3 * x) + press, 3e-7 * cos(0.7 * (double)g)};
-        const double v[2] = {0.1 * cos((double)g), 0.05 * sin(2.0 * (double)g)};
+        const double across = planar ? 3e-7 * cos(0.7 * (double)g) : 0.0;
+        const double u[2] = {1e-6 * sin(1.3 * x) + press, across};
+        const double v[2] = {0.1 * cos((double)g), planar ? 0.05 * sin(2.0 * (double)g) : 0.0};
         for (int k = 0; k < 2; k++) {
             assert_int_equal(grn_sim_set_displacement(sims[k], g, u), GRN_OK);
             assert_int_equal(grn_sim_set_velocity(sims[k], g, v), GRN_OK);
         }
     }
     for (int k = 0; k < 2; k++)
-        assert_int_equal(grn_sim_step(sims[k], 12), GRN_OK);
+        assert_int_equal(grn_sim_step(sims[k], steps), GRN_OK);
     size_t awake;
     assert_int_equal(grn_sim_awake_count(sims[1], &awake), GRN_OK);
-    assert_int_equal(awake, 2 * n); /* one window: the vectorised loop */
+    assert_int_equal(awake, (planar ? 2 : 1) * n); /* one window: the two-pass loop */
     for (size_t g = 0; g < n; g++) {
         double u[2][2], v[2][2];
         for (int k = 0; k < 2; k++) {
@@ -341,9 +340,32 @@ static void test_planar_loops_agree_bit_for_bit(void **state)
         assert_memory_equal(u[0], u[1], sizeof u[0]);
         assert_memory_equal(v[0], v[1], sizeof v[0]);
     }
+    assert_memory_equal(sims[0]->last_a, sims[1]->last_a, awake * sizeof(double));
     grn_sim_destroy(sims[0]);
     grn_sim_destroy(sims[1]);
     grn_network_destroy(net);
+}
+
+/* The two planar Hertz loops agree bit for bit: the awake window of
+ * sleeping grains takes the two-pass one, dense stepping the branching one
+ * (where the vectors are 8 wide dense stepping takes the two-pass one too).
+ * Checked to fail when the two-pass loop's force is one rounding larger. */
+static void test_planar_loops_agree_bit_for_bit(void **state)
+{
+    (void)state;
+    check_hertz_loops_agree(GRN_MODEL_PLANAR, 24, 12);
+}
+
+/* The two axial Hertz loops agree bit for bit: sleeping grains' window
+ * takes the two-pass one; dense stepping of this mostly closed chain takes
+ * it too, but for the grouped one at the first and every 64th force
+ * evaluation (and, with 8-wide vectors, the two-pass one always). 63 steps:
+ * the last of their 64 evaluations is a grouped one. Checked to fail when
+ * the grouped loop computes k sqrt(z) z for k z sqrt(z). */
+static void test_axial_loops_agree_bit_for_bit(void **state)
+{
+    (void)state;
+    check_hertz_loops_agree(GRN_MODEL_AXIAL, 48, 63);
 }
 
 /* A sleeping grain in free flight is advanced exactly: a lone two-grain
@@ -905,6 +927,7 @@ int main(void)
         cmocka_unit_test(test_free_flight_is_exact),
         cmocka_unit_test(test_planar_free_flight_is_exact),
         cmocka_unit_test(test_planar_loops_agree_bit_for_bit),
+        cmocka_unit_test(test_axial_loops_agree_bit_for_bit),
         cmocka_unit_test(test_waves_from_both_ends_sleep_apart),
         cmocka_unit_test(test_waves_into_a_chain_from_both_ends_keep_apart),
         cmocka_unit_test(test_chain_tail_sleeps_behind_the_wave),
