@@ -580,9 +580,9 @@ static void network_against_dense(const grn_network *net, size_t struck, grn_mod
     runs_against_dense(sims, dt, t_end, calls, max_awake);
 }
 
-/* Grains struck[0 .. n-1] of net set moving at VIMP along their chains'
- * axes, inward from where they sit (sign[k] = +1: toward the chain's last
- * grain), the nudged run's first striker moved (runs_against_dense()). */
+/* Grain grain[k] of chain chain[k] of net (k < n) set moving at VIMP along
+ * its chain's axis, toward the chain's last grain for sign[k] = +1 and its
+ * first for -1; the nudged run's first striker moved (runs_against_dense()). */
 static void strikes_against_dense(const grn_network *net, const size_t *chain,
                                   const size_t *grain, const double *sign, size_t n,
                                   double t_end, int calls, size_t max_awake)
