@@ -315,8 +315,9 @@ static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, s
  * run is added to rather than set. */
 /* Whether the Hertz forces of contacts lo .. hi-1 of run r take the
  * two-pass loop: the awake windows of sleeping grains, every run where the
- * vectors are 8 wide, and a dense run mostly closed at its last grouped
- * evaluation (CLOSED_SHARE), but for every REGROUP_EVERY-th evaluation. */
+ * vectors are 8 wide, and a dense axial run mostly closed at its last
+ * grouped evaluation (CLOSED_SHARE), but for every REGROUP_EVERY-th
+ * evaluation (planar runs are never marked mostly closed). */
 static int two_pass_hertz(const grn_sim *s, const grn__run *r, size_t lo, size_t hi)
 {
     if (hi - lo < CLOSED_LOOP_MIN)
@@ -521,8 +522,7 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
     }
     const grn_force_law *law = &s->laws[r->law];
     double f[2] = {0.0, 0.0};
-    if (law->type == grn_force_hertz && (s->sleeping || s->wide_vectors) &&
-        hi - lo >= CLOSED_LOOP_MIN)
+    if (law->type == grn_force_hertz && two_pass_hertz(s, r, lo, hi))
         planar_run_hertz_wide(s, r, law->params[0], lo, hi, q, a, f);
     else if (law->type == grn_force_hertz)
         planar_run_hertz(s, r, law->params[0], lo, hi, q, a, f);

@@ -62,7 +62,7 @@ typedef struct grn__run {
     double z0, im;    /* the uniform values */
     double sx, sy, L; /* planar, uniform: the rest separation and its length */
     double z_open; /* overlaps up to this count as open: the least z_open of its contacts */
-    int mostly_closed; /* dense: most contacts were closed at the last grouped look (kernel.c) */
+    int mostly_closed; /* dense: groups closed over CLOSED_SHARE at the last look (kernel.c) */
     /* awake grains (0 .. count, grain k has dofs d0 + stride k ...): the
      * windows win[0 .. n_win-1] (sorted, with a grain outside them between
      * two), which grow, shrink and split with the motion (sleep.c), and the
