@@ -370,53 +370,60 @@ static int axial_pass_stopped(const run *x, const grn_integrator_stats *before, 
     return AXIAL_REJECTED;
 }
 
-static int run_protocol(run *x, grn_scene_result *r)
+/* The energies the protocol takes at t0 (step 1). */
+typedef struct at_t0 {
+    double t0, energy_error;
+    double e_inc;   /* the leading lead_grains grains of the incident chains */
+    double e_tail0; /* the incident chains behind them */
+    double e_rest;  /* everything but the incident pulse */
+} at_t0;
+
+/* Step 1: reset, strike, wait for the maximum at the timing grain, and take
+ * the incident energies there. */
+static int start_at_t0(run *x, at_t0 *st)
 {
     const grn_scene_options *o = x->o;
     const grn_yjunction_roles *ro = &x->roles;
-    grn_integrator_stats before;
-    grn_sim_stats(x->sim, &before);
-    const double c_start = grn__cpu_seconds();
-    double t0, err0, err1;
     int rc = grn_sim_reset(x->sim);
     if (rc == GRN_OK)
-        rc = find_t0(x, &t0);
+        rc = find_t0(x, &st->t0);
     if (rc == GRN_OK)
         rc = snapshot(x);
     if (rc == GRN_OK)
-        rc = grn_probe_energy_error(x->sim, &err0);
+        rc = grn_probe_energy_error(x->sim, &st->energy_error);
     if (rc != GRN_OK)
         return rc;
-    const double e_inc = roles_energy(x, ro->incident, ro->n_incident, 1, o->lead_grains);
-    const double e_tail0 = roles_energy(x, ro->incident, ro->n_incident, o->lead_grains + 1, 0);
-    const double e_rest = total_energy(x) - e_inc;
-    if (!(e_inc > 0.0))
+    st->e_inc = roles_energy(x, ro->incident, ro->n_incident, 1, o->lead_grains);
+    st->e_tail0 = roles_energy(x, ro->incident, ro->n_incident, o->lead_grains + 1, 0);
+    st->e_rest = total_energy(x) - st->e_inc;
+    if (!(st->e_inc > 0.0))
         return grn__fail(x->sim->err, GRN_EUNSTABLE, "no incident energy at t0");
-    r->z_wave = x->z_wave = wave_overlap(x);
-    x->lin_max = 0.0;
-    sample_linearisation(x);
+    return GRN_OK;
+}
 
+/* Steps 2-3: advance to t_drift and then to t_end, sampling the
+ * linearisation error, with a snapshot at each; *e_out_drift is the output
+ * chains' energy at t_drift. AXIAL_REJECTED stops auto's axial pass. */
+static int advance_to_t_end(run *x, double t0, double *e_out_drift)
+{
+    const grn_scene_options *o = x->o;
     const double t_end = t0 + o->settle_tau * x->tau, t_drift = t_end - o->drift_tau * x->tau;
-    rc = advance_sampled(x, t_drift);
-    if (rc == AXIAL_REJECTED)
-        return axial_pass_stopped(x, &before, c_start, r);
+    int rc = advance_sampled(x, t_drift);
     if (rc == GRN_OK)
         rc = snapshot(x);
     if (rc != GRN_OK)
         return rc;
-    const double e_out_drift = roles_energy(x, ro->output, ro->n_output, 1, 0);
+    *e_out_drift = roles_energy(x, x->roles.output, x->roles.n_output, 1, 0);
     rc = advance_sampled(x, t_end);
-    if (rc == AXIAL_REJECTED)
-        return axial_pass_stopped(x, &before, c_start, r);
-    if (rc == GRN_OK)
-        rc = snapshot(x);
-    if (rc == GRN_OK)
-        rc = grn_probe_energy_error(x->sim, &err1);
-    if (rc == GRN_OK)
-        rc = grn_sim_junction_displacement(x->sim, &r->junction_disp_over_d);
-    if (rc != GRN_OK)
-        return rc;
+    return rc == GRN_OK ? snapshot(x) : rc;
+}
 
+/* The partition of the result from the snapshot at t_end (step 4). */
+static void partition(const run *x, const at_t0 *st, double e_out_drift, grn_scene_result *r)
+{
+    const grn_scene_options *o = x->o;
+    const grn_yjunction_roles *ro = &x->roles;
+    const double e_inc = st->e_inc;
     const double e_out = roles_energy(x, ro->output, ro->n_output, 1, 0);
     const double e_back = roles_energy(x, ro->incident, ro->n_incident, 1, 0);
     double far = 0.0;
@@ -427,11 +434,12 @@ static int run_protocol(run *x, grn_scene_result *r)
     r->e_junction = x->e[x->y->junction];
     r->e_incident = e_inc;
     r->gamma_t = e_out / e_inc;
-    r->gamma_r = (e_back - e_rest) / e_inc;
+    r->gamma_r = (e_back - st->e_rest) / e_inc;
     r->gamma_j = r->e_junction / e_inc;
     r->gamma_r_direct = roles_energy(x, ro->incident, ro->n_incident, 1, o->lead_grains) / e_inc;
     r->tail_exchange =
-        (roles_energy(x, ro->incident, ro->n_incident, o->lead_grains + 1, 0) - e_tail0) / e_inc;
+        (roles_energy(x, ro->incident, ro->n_incident, o->lead_grains + 1, 0) - st->e_tail0) /
+        e_inc;
     r->far_end_fraction = far / e_inc;
     r->gamma_t_drift = (e_out - e_out_drift) / e_inc;
     r->approaching_fraction = approaching_energy(x) / e_inc;
@@ -439,17 +447,42 @@ static int run_protocol(run *x, grn_scene_result *r)
     for (size_t k = 0; k < ro->n_incident; k++)
         r->e_striker += 0.5 * x->y->mass[ro->incident[k]] * o->vimp * o->vimp;
     r->leading_fraction = e_inc / r->e_striker;
-    r->energy_error = err0 > err1 ? err0 : err1;
+}
+
+static int run_protocol(run *x, grn_scene_result *r)
+{
+    grn_integrator_stats before;
+    grn_sim_stats(x->sim, &before);
+    const double c_start = grn__cpu_seconds();
+    at_t0 st;
+    int rc = start_at_t0(x, &st);
+    if (rc != GRN_OK)
+        return rc;
+    r->z_wave = x->z_wave = wave_overlap(x);
+    x->lin_max = 0.0;
+    sample_linearisation(x);
+    double e_out_drift, err1;
+    rc = advance_to_t_end(x, st.t0, &e_out_drift);
+    if (rc == AXIAL_REJECTED)
+        return axial_pass_stopped(x, &before, c_start, r);
+    if (rc == GRN_OK)
+        rc = grn_probe_energy_error(x->sim, &err1);
+    if (rc == GRN_OK)
+        rc = grn_sim_junction_displacement(x->sim, &r->junction_disp_over_d);
+    if (rc != GRN_OK)
+        return rc;
+    partition(x, &st, e_out_drift, r);
+    r->energy_error = st.energy_error > err1 ? st.energy_error : err1;
     r->linearisation_error = r->z_wave > 0.0 ? x->lin_max / r->z_wave : 0.0;
     r->tau = x->tau;
-    r->t0 = t0;
+    r->t0 = st.t0;
     grn_sim_time(x->sim, &r->t_end);
     grn_integrator_stats after;
     grn_sim_stats(x->sim, &after);
     r->steps = after.steps - before.steps;
     r->cpu_s = grn__cpu_seconds() - c_start;
     grn_sim_model(x->sim, &r->model);
-    r->scene = o->scene;
+    r->scene = x->o->scene;
     r->runs = 1;
     r->auto_axial_error = 0.0;
     return GRN_OK;
