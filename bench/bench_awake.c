@@ -318,6 +318,143 @@ static int scaling(int csv)
     return 0;
 }
 
+/* Sums over the sweep's runs. */
+typedef struct totals {
+    double dofs, closed, awake, cpu_dense, cpu_sleep;
+    double dof_steps, awake_steps, closed_steps, packed_s, steps;
+} totals;
+
+/* One run of the sweep, dense and sleeping: its table row and its sums. */
+static void sweep_run(int csv, double alpha, const grn_network *net,
+                      const grn_yjunction_layout *y, grn_yjunction_scene scene, totals *t)
+{
+    grn_scene_result dense = measure(net, y, scene, 0);
+    grn_scene_result sleepy = measure(net, y, scene, 1);
+    counts c = count_run(net, y, scene, sleepy.t_end);
+    const char *dir = grn_yjunction_scene_name(scene);
+    const double bound = (double)c.dofs / c.closed, up = dense.cpu_s / sleepy.cpu_s;
+    if (csv)
+        printf("%g,%s,%zu,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", alpha, dir, c.dofs, c.awake, c.closed,
+               bound, dense.cpu_s, sleepy.cpu_s, up);
+    else
+        printf("%5g %9s %5zu %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", alpha, dir, c.dofs,
+               c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
+    t->dofs += (double)c.dofs;
+    t->closed += c.closed;
+    t->awake += c.awake;
+    t->cpu_dense += dense.cpu_s;
+    t->cpu_sleep += sleepy.cpu_s;
+    t->dof_steps += (double)c.dofs * (double)dense.steps;
+    t->awake_steps += c.awake * (double)sleepy.steps;
+    t->closed_steps += c.closed * (double)sleepy.steps;
+    t->steps += (double)sleepy.steps;
+    /* this run's closed-contact dofs as one packed window, priced right
+     * after its dense and sleeping runs (same machine load) */
+    const size_t packed_n = (size_t)lround(c.closed);
+    t->packed_s +=
+        1e-9 * chain_cost(packed_n, 1e-4, 1) * (double)packed_n * (double)sleepy.steps;
+}
+
+/* The paper's 24 runs, a row each, and the row of their sums. */
+static totals sweep(int csv)
+{
+    if (csv)
+        printf("alpha_deg,direction,dofs,awake,closed,bound,cpu_dense_s,cpu_sleeping_s,speedup\n");
+    else
+        printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
+               "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
+    totals t = {0};
+    const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
+    for (int a = 0; a < N_ANGLES; a++) {
+        const double alpha = 30.0 + 5.0 * a;
+        grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+        grn_network *net = build_y(alpha, 50, &y);
+        for (int k = 0; k < 2; k++)
+            sweep_run(csv, alpha, net, &y, scenes[k], &t);
+        grn_network_destroy(net);
+    }
+    const double n = 2.0 * N_ANGLES;
+    if (csv)
+        printf("all,both,%.0f,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", t.dofs / n, t.awake / n,
+               t.closed / n, t.dofs / t.closed, t.cpu_dense, t.cpu_sleep,
+               t.cpu_dense / t.cpu_sleep);
+    else
+        printf("%5s %9s %5.0f %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", "all", "both", t.dofs / n,
+               t.awake / n, t.closed / n, t.dofs / t.closed, t.cpu_dense, t.cpu_sleep,
+               t.cpu_dense / t.cpu_sleep);
+    return t;
+}
+
+/* The bounds on the sweep's speed-up from the cost of a dof-step. */
+static void bounds(int csv, const totals *t)
+{
+    const double open = chain_cost(COST_GRAINS, 0.0, 0), closed = chain_cost(COST_GRAINS, 1e-4, 0);
+    const double awake = chain_cost(COST_GRAINS, 1e-4, 1);
+    /* the sweep's cost per dof-step, dense and per awake dof with sleeping
+     * grains; and the time of a scheme that stepped only the closed-contact
+     * dofs, each at the cost of a dof in an awake window, with no overhead */
+    const double dense_ns = 1e9 * t->cpu_dense / t->dof_steps;
+    const double sleep_ns = 1e9 * t->cpu_sleep / t->awake_steps;
+    const double ideal_s = 1e-9 * awake * t->closed_steps;
+    /* what a 5x speed-up leaves per sleeping step beyond that arithmetic */
+    const double spare_ns = 1e9 * (t->cpu_dense / 5.0 - ideal_s) / t->steps;
+    const double spent_ns = 1e9 * (t->cpu_sleep - ideal_s) / t->steps;
+    if (csv)
+        printf("# %d-grain chain, ns per dof-step: dense open %.3f, dense closed %.3f, "
+               "sleeping grains all awake and closed %.3f\n",
+               COST_GRAINS, open, closed, awake);
+    else
+        printf("%d-grain chain, ns per dof-step: dense, every contact open %.3f; dense, every "
+               "contact closed %.3f; sleeping grains, all awake, every contact closed %.3f\n",
+               COST_GRAINS, open, closed, awake);
+    if (csv)
+        printf("# sweep: dense %.3f ns per dof-step, sleeping %.3f ns per awake dof-step; "
+               "closed dofs alone at %.3f ns: %.4f s, bound %.2f; 5x leaves %.1f ns per step "
+               "besides, sleeping spends %.1f\n",
+               dense_ns, sleep_ns, awake, ideal_s, t->cpu_dense / ideal_s, spare_ns, spent_ns);
+    else
+        printf("sweep: dense %.3f ns per dof-step, sleeping grains %.3f ns per awake dof-step; "
+               "the closed-contact dofs alone at %.3f ns each would take %.4f s: bound %.2f "
+               "on the speed-up; a speed-up of 5 leaves %.1f ns per step for everything "
+               "besides (sleeping grains spend %.1f)\n",
+               dense_ns, sleep_ns, awake, ideal_s, t->cpu_dense / ideal_s, spare_ns, spent_ns);
+    if (csv)
+        printf("# each run's closed-contact dofs as one packed awake window: %.4f s, bound %.2f\n",
+               t->packed_s, t->cpu_dense / t->packed_s);
+    else
+        printf("each run's closed-contact dofs as one packed awake window (a compressed chain of "
+               "that many grains, the library's per-step costs included): %.4f s, bound %.2f on "
+               "the speed-up\n",
+               t->packed_s, t->cpu_dense / t->packed_s);
+    /* the shortest step the library takes, against what 5x allows */
+    const double floor_ns = 2.0 * chain_cost(2, 1e-4, 0);
+    const double budget_ns = 1e9 * t->cpu_dense / 5.0 / t->steps;
+    if (csv)
+        printf("# shortest step (2-grain chain, one closed contact): %.1f ns; 5x allows %.1f ns "
+               "per sleeping step\n",
+               floor_ns, budget_ns);
+    else
+        printf("the shortest step, a compressed 2-grain chain (one closed contact, every per-step "
+               "cost of the library): %.1f ns; a speed-up of 5 allows %.1f ns per sleeping step "
+               "for the whole awake set\n",
+               floor_ns, budget_ns);
+}
+
+/* The cost of subnormal arithmetic to dense stepping. */
+static void subnormals(int csv)
+{
+    double plain_s, flushed_s;
+    dense_flushed(&plain_s, &flushed_s);
+    if (flushed_s > 0.0 && csv)
+        printf("# dense 60 degree runs: %.4f s, subnormals flushed %.4f s, ratio %.2f\n", plain_s,
+               flushed_s, plain_s / flushed_s);
+    else if (flushed_s > 0.0)
+        printf("dense 60 degree runs: %.4f s as computed, %.4f s with subnormal results flushed "
+               "to zero (MXCSR FTZ+DAZ): subnormal arithmetic ahead of the waves makes dense "
+               "stepping %.2fx slower\n",
+               plain_s, flushed_s, plain_s / flushed_s);
+}
+
 int main(int argc, char **argv)
 {
     int csv = 0, scale = 0;
@@ -333,114 +470,8 @@ int main(int argc, char **argv)
     }
     if (scale)
         return scaling(csv);
-    if (csv)
-        printf("alpha_deg,direction,dofs,awake,closed,bound,cpu_dense_s,cpu_sleeping_s,speedup\n");
-    else
-        printf("%5s %9s %5s %7s %7s %6s %10s %10s %8s\n", "alpha", "direction", "dofs", "awake",
-               "closed", "bound", "dense (s)", "sleep (s)", "speed-up");
-    double sum_dofs = 0.0, sum_closed = 0.0, sum_awake = 0.0, cpu_dense = 0.0, cpu_sleep = 0.0;
-    double dof_steps = 0.0, awake_steps = 0.0, closed_steps = 0.0, packed_s = 0.0, steps = 0.0;
-    for (int a = 0; a < N_ANGLES; a++) {
-        const double alpha = 30.0 + 5.0 * a;
-        grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
-        grn_network *net = build_y(alpha, 50, &y);
-        const grn_yjunction_scene scenes[2] = {GRN_YJUNCTION_PLUS, GRN_YJUNCTION_MINUS};
-        for (int k = 0; k < 2; k++) {
-            grn_scene_result dense = measure(net, &y, scenes[k], 0);
-            grn_scene_result sleepy = measure(net, &y, scenes[k], 1);
-            counts c = count_run(net, &y, scenes[k], sleepy.t_end);
-            const char *dir = grn_yjunction_scene_name(scenes[k]);
-            const double bound = (double)c.dofs / c.closed, up = dense.cpu_s / sleepy.cpu_s;
-            if (csv)
-                printf("%g,%s,%zu,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", alpha, dir, c.dofs,
-                       c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
-            else
-                printf("%5g %9s %5zu %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", alpha, dir,
-                       c.dofs, c.awake, c.closed, bound, dense.cpu_s, sleepy.cpu_s, up);
-            sum_dofs += (double)c.dofs;
-            sum_closed += c.closed;
-            sum_awake += c.awake;
-            cpu_dense += dense.cpu_s;
-            cpu_sleep += sleepy.cpu_s;
-            dof_steps += (double)c.dofs * (double)dense.steps;
-            awake_steps += c.awake * (double)sleepy.steps;
-            closed_steps += c.closed * (double)sleepy.steps;
-            steps += (double)sleepy.steps;
-            /* this run's closed-contact dofs as one packed window, priced
-             * right after its dense and sleeping runs (same machine load) */
-            const size_t packed_n = (size_t)lround(c.closed);
-            packed_s += 1e-9 * chain_cost(packed_n, 1e-4, 1) * (double)packed_n *
-                        (double)sleepy.steps;
-        }
-        grn_network_destroy(net);
-    }
-    const double n = 2.0 * N_ANGLES;
-    if (csv)
-        printf("all,both,%.0f,%.2f,%.2f,%.3f,%.4f,%.4f,%.3f\n", sum_dofs / n, sum_awake / n,
-               sum_closed / n, sum_dofs / sum_closed, cpu_dense, cpu_sleep, cpu_dense / cpu_sleep);
-    else
-        printf("%5s %9s %5.0f %7.1f %7.1f %6.2f %10.4f %10.4f %8.2f\n", "all", "both",
-               sum_dofs / n, sum_awake / n, sum_closed / n, sum_dofs / sum_closed, cpu_dense,
-               cpu_sleep, cpu_dense / cpu_sleep);
-    const double open = chain_cost(COST_GRAINS, 0.0, 0), closed = chain_cost(COST_GRAINS, 1e-4, 0);
-    const double awake = chain_cost(COST_GRAINS, 1e-4, 1);
-
-    /* the sweep's cost per dof-step, dense and per awake dof with sleeping
-     * grains; and the time of a scheme that stepped only the closed-contact
-     * dofs, each at the cost of a dof in an awake window, with no overhead */
-    const double dense_ns = 1e9 * cpu_dense / dof_steps, sleep_ns = 1e9 * cpu_sleep / awake_steps;
-    const double ideal_s = 1e-9 * awake * closed_steps;
-    /* what a 5x speed-up leaves per sleeping step beyond that arithmetic */
-    const double spare_ns = 1e9 * (cpu_dense / 5.0 - ideal_s) / steps;
-    if (csv)
-        printf("# %d-grain chain, ns per dof-step: dense open %.3f, dense closed %.3f, "
-               "sleeping grains all awake and closed %.3f\n",
-               COST_GRAINS, open, closed, awake);
-    else
-        printf("%d-grain chain, ns per dof-step: dense, every contact open %.3f; dense, every "
-               "contact closed %.3f; sleeping grains, all awake, every contact closed %.3f\n",
-               COST_GRAINS, open, closed, awake);
-    if (csv)
-        printf("# sweep: dense %.3f ns per dof-step, sleeping %.3f ns per awake dof-step; "
-               "closed dofs alone at %.3f ns: %.4f s, bound %.2f; 5x leaves %.1f ns per step "
-               "besides, sleeping spends %.1f\n",
-               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s, spare_ns,
-               1e9 * (cpu_sleep - ideal_s) / steps);
-    else
-        printf("sweep: dense %.3f ns per dof-step, sleeping grains %.3f ns per awake dof-step; "
-               "the closed-contact dofs alone at %.3f ns each would take %.4f s: bound %.2f "
-               "on the speed-up; a speed-up of 5 leaves %.1f ns per step for everything "
-               "besides (sleeping grains spend %.1f)\n",
-               dense_ns, sleep_ns, awake, ideal_s, cpu_dense / ideal_s, spare_ns,
-               1e9 * (cpu_sleep - ideal_s) / steps);
-    if (csv)
-        printf("# each run's closed-contact dofs as one packed awake window: %.4f s, bound %.2f\n",
-               packed_s, cpu_dense / packed_s);
-    else
-        printf("each run's closed-contact dofs as one packed awake window (a compressed chain of "
-               "that many grains, the library's per-step costs included): %.4f s, bound %.2f on "
-               "the speed-up\n",
-               packed_s, cpu_dense / packed_s);
-    /* the shortest step the library takes, against what 5x allows */
-    const double floor_ns = 2.0 * chain_cost(2, 1e-4, 0), budget_ns = 1e9 * cpu_dense / 5.0 / steps;
-    if (csv)
-        printf("# shortest step (2-grain chain, one closed contact): %.1f ns; 5x allows %.1f ns "
-               "per sleeping step\n",
-               floor_ns, budget_ns);
-    else
-        printf("the shortest step, a compressed 2-grain chain (one closed contact, every per-step "
-               "cost of the library): %.1f ns; a speed-up of 5 allows %.1f ns per sleeping step "
-               "for the whole awake set\n",
-               floor_ns, budget_ns);
-    double plain_s, flushed_s;
-    dense_flushed(&plain_s, &flushed_s);
-    if (flushed_s > 0.0 && csv)
-        printf("# dense 60 degree runs: %.4f s, subnormals flushed %.4f s, ratio %.2f\n", plain_s,
-               flushed_s, plain_s / flushed_s);
-    else if (flushed_s > 0.0)
-        printf("dense 60 degree runs: %.4f s as computed, %.4f s with subnormal results flushed "
-               "to zero (MXCSR FTZ+DAZ): subnormal arithmetic ahead of the waves makes dense "
-               "stepping %.2fx slower\n",
-               plain_s, flushed_s, plain_s / flushed_s);
+    const totals t = sweep(csv);
+    bounds(csv, &t);
+    subnormals(csv);
     return 0;
 }
