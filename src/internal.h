@@ -40,15 +40,22 @@ int grn__fail(char *buf, int status, const char *fmt, ...)
 #define GRN_VECTOR_CLONES
 #endif
 
-/* Whether the clones in use have 8-wide double vectors (AVX-512): then a
- * loop that takes a square root for every contact beats one that tests for
- * open contacts first (kernel.c). */
-static inline int grn__wide_vectors(void)
+/* Doubles per vector in the clones in use: 8 (AVX-512), 4 (AVX2) or 2 (the
+ * baseline, SSE2 on x86-64). Wide enough, a loop that takes a square root
+ * for every contact beats one that tests for open contacts first
+ * (kernel.c). */
+static inline unsigned grn__vector_doubles(void)
 {
-#ifdef GRN_HAVE_VECTOR_CLONES
-    return __builtin_cpu_supports("avx512f") != 0;
+#if defined(GRN_HAVE_VECTOR_CLONES)
+    if (__builtin_cpu_supports("avx512f"))
+        return 8;
+    return __builtin_cpu_supports("avx2") ? 4 : 2;
+#elif defined(__AVX512F__)
+    return 8; /* no clones: the code is built for the machine (GRN_NATIVE) */
+#elif defined(__AVX2__)
+    return 4;
 #else
-    return 0;
+    return 2;
 #endif
 }
 

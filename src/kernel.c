@@ -27,8 +27,9 @@
 #include "kernel.h"
 
 /* Awake windows of at least this many contacts take the vectorised loops
- * (and so do dense runs when the vectors are 8 wide: grn__wide_vectors());
- * shorter ones the scalar ones (a vector loop's set-up outweighs its gain). */
+ * (and so do dense runs when the vectors are wide enough:
+ * grn__vector_doubles(), two_pass_hertz(), planar_two_pass()); shorter ones
+ * the scalar ones (a vector loop's set-up outweighs its gain). */
 #define CLOSED_LOOP_MIN 8
 /* Contacts tested together for "all open" by the dense Hertz loop. */
 #define HERTZ_GROUP 8
@@ -163,7 +164,7 @@ int grn__kernel_plan(grn_sim *s)
         return GRN_ENOMEM;
     }
     s->n_runs = s->n_general = s->n_zero_dofs = 0;
-    s->wide_vectors = grn__wide_vectors();
+    s->vector_doubles = grn__vector_doubles();
     plan_runs(s, written);
     int rc = sort_general_by_law(s);
     for (size_t d = 0; d < s->n_dof; d++)
@@ -309,22 +310,22 @@ static double run_forces_hertz_closed(grn_sim *s, const grn__run *r, double k, s
     return carry;
 }
 
-/* Accelerations of the run's awake dofs lo .. hi (an interval of
- * grn__run_intervals()) from the contacts between them; the contacts to
- * sleeping neighbours are open (sleep.c). An end dof shared with another
- * run is added to rather than set. */
-/* Whether the Hertz forces of contacts lo .. hi-1 of run r take the
+/* Whether the Hertz forces of contacts lo .. hi-1 of axial run r take the
  * two-pass loop: the awake windows of sleeping grains, every run where the
- * vectors are 8 wide, and a dense axial run mostly closed at its last
- * grouped evaluation (CLOSED_SHARE), but for every REGROUP_EVERY-th
- * evaluation (planar runs are never marked mostly closed). */
+ * vectors are 8 wide, and a dense run mostly closed at its last grouped
+ * evaluation (CLOSED_SHARE), but for every REGROUP_EVERY-th evaluation. */
 static int two_pass_hertz(const grn_sim *s, const grn__run *r, size_t lo, size_t hi)
 {
     if (hi - lo < CLOSED_LOOP_MIN)
         return 0;
-    return s->sleeping || s->wide_vectors || (r->mostly_closed && s->evals % REGROUP_EVERY != 0);
+    return s->sleeping || s->vector_doubles >= 8 ||
+           (r->mostly_closed && s->evals % REGROUP_EVERY != 0);
 }
 
+/* Accelerations of the run's awake dofs lo .. hi (an interval of
+ * grn__run_intervals()) from the contacts between them; the contacts to
+ * sleeping neighbours are open (sleep.c). An end dof shared with another
+ * run is added to rather than set. */
 static void interval_forces(grn_sim *s, grn__run *r, size_t lo, size_t hi, const double *q,
                             double *a)
 {
@@ -419,8 +420,8 @@ static void planar_run_hertz(const grn_sim *s, const grn__run *r, double k, size
 
 /* planar_run_hertz() on the awake windows of sleeping grains (mostly closed
  * contacts: 1.4x faster than planar_run_hertz() on the paper's planar sweep
- * with AVX2, 1.2x with SSE2) and on every run where the vectors are 8 wide
- * (grn__wide_vectors()): the same arithmetic per contact, in two passes
+ * with AVX2, 1.2x with SSE2) and on every run where the vectors are 4 wide
+ * or more (planar_two_pass()): the same arithmetic per contact, in two passes
  * per block, forces then accelerations, with every contact's square roots
  * and divisions taken, so that the compiler vectorises the first pass. The
  * rest separations come from the contact arrays, which for a uniform run
@@ -506,6 +507,22 @@ static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t 
     }
 }
 
+/* Whether the Hertz forces of contacts lo .. hi-1 of a planar run take the
+ * two-pass loop: the awake windows of sleeping grains, and every run where
+ * the vectors are 4 wide or more. Dense, the branching loop's test for an
+ * open contact mispredicts behind a wave, where rounding leaves the
+ * stretches of contacts at rest of either sign: with AVX2 the two-pass loop
+ * was 5-10 % faster on the paper's dense planar sweep and 1.02-1.34x on
+ * its 60 degree "+" run with N = 400 (2 % of the contacts closed); with
+ * SSE2 it was 1.3x slower on the sweep (two-wide square roots and
+ * divisions). */
+static int planar_two_pass(const grn_sim *s, size_t lo, size_t hi)
+{
+    if (hi - lo < CLOSED_LOOP_MIN)
+        return 0;
+    return s->sleeping || s->vector_doubles >= 4;
+}
+
 /* Accelerations of the awake grains lo .. hi of a planar run (as
  * interval_forces()). */
 static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, size_t hi,
@@ -522,7 +539,7 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
     }
     const grn_force_law *law = &s->laws[r->law];
     double f[2] = {0.0, 0.0};
-    if (law->type == grn_force_hertz && two_pass_hertz(s, r, lo, hi))
+    if (law->type == grn_force_hertz && planar_two_pass(s, lo, hi))
         planar_run_hertz_wide(s, r, law->params[0], lo, hi, q, a, f);
     else if (law->type == grn_force_hertz)
         planar_run_hertz(s, r, law->params[0], lo, hi, q, a, f);

@@ -159,7 +159,7 @@ struct grn_sim {
     size_t n_laws;
 
     /* force kernel plan */
-    int wide_vectors; /* grn__wide_vectors(): dense and planar runs take two-pass loops */
+    unsigned vector_doubles; /* grn__vector_doubles(): which runs take two-pass loops (kernel.c) */
     grn__run *runs;
     size_t n_runs;
     size_t *general;  /* contacts outside runs, sorted by law */

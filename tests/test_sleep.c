@@ -307,13 +307,16 @@ static void test_planar_y_scenes_sleeping_match_dense(void **state)
  * times densely and with sleeping grains, all of them awake in one window:
  * every displacement, velocity and acceleration must have the same bits
  * (the accelerations show a force one rounding off, which the velocities
- * mostly round away). */
+ * mostly round away). The dense simulation is told its vectors are 2 wide,
+ * so that it takes the branching and grouped loops on every machine (with
+ * wider vectors dense runs take the two-pass loops too: kernel.c). */
 static void check_hertz_loops_agree(grn_model model, size_t n, unsigned long long steps)
 {
     const int planar = model == GRN_MODEL_PLANAR;
     grn_network *net = make_chain(n);
     grn_sim *sims[2] = {make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0),
                         make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1)};
+    sims[0]->vector_doubles = 2;
     for (size_t g = 0; g < n; g++) {
         /* the end contacts pressed by 5e-7 m, so that no end grain flies off */
         const size_t inner = g == 0 ? 1 : g == n - 1 ? n - 2 : g;
@@ -347,9 +350,9 @@ static void check_hertz_loops_agree(grn_model model, size_t n, unsigned long lon
 }
 
 /* The two planar Hertz loops agree bit for bit: the awake window of
- * sleeping grains takes the two-pass one, dense stepping the branching one
- * (where the vectors are 8 wide dense stepping takes the two-pass one too).
- * Checked to fail when the two-pass loop's force is one rounding larger. */
+ * sleeping grains takes the two-pass one, dense stepping here the
+ * branching one. Checked to fail when the two-pass loop's force is one
+ * rounding larger. */
 static void test_planar_loops_agree_bit_for_bit(void **state)
 {
     (void)state;
@@ -359,7 +362,7 @@ static void test_planar_loops_agree_bit_for_bit(void **state)
 /* The two axial Hertz loops agree bit for bit: sleeping grains' window
  * takes the two-pass one; dense stepping of this mostly closed chain takes
  * it too, but for the grouped one at the first and every 64th force
- * evaluation (and, with 8-wide vectors, the two-pass one always). 63 steps:
+ * evaluation. 63 steps:
  * the last of their 64 evaluations is a grouped one. Checked to fail when
  * the grouped loop computes k sqrt(z) z for k z sqrt(z). */
 static void test_axial_loops_agree_bit_for_bit(void **state)
