@@ -165,6 +165,10 @@ int main(int argc, char **argv)
     int n_sizes = 4;
     double work = 3e7;
     for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            printf("usage: bench_chain [--sizes N,N,...] [--work GRAIN_STEPS]\n");
+            return 0;
+        }
         if (strcmp(argv[i], "--sizes") == 0 && i + 1 < argc) {
             n_sizes = parse_sizes(argv[++i], sizes, 16);
         } else if (strcmp(argv[i], "--work") == 0 && i + 1 < argc) {

@@ -82,6 +82,10 @@ int main(int argc, char **argv)
     int n_sizes = 4, csv = 0;
     double steps = 50000;
     for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            printf("usage: bench_sleep [--csv] [--sizes N,N,...] [--steps S]\n");
+            return 0;
+        }
         if (strcmp(argv[i], "--csv") == 0)
             csv = 1;
         else if (strcmp(argv[i], "--sizes") == 0 && i + 1 < argc)

@@ -62,10 +62,11 @@ int main(int argc, char **argv)
 {
     grn_quasiparticle_params p = GRN_QUASIPARTICLE_PARAMS_INIT;
     int csv = 0;
-    if (parse_args(argc, argv, &csv, &p) != 0) {
-        fprintf(stderr, "usage: %s [--csv] [--branches N] [--mass-ratio MU]\n",
+    const int help = argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0);
+    if (help || parse_args(argc, argv, &csv, &p) != 0) {
+        fprintf(help ? stdout : stderr, "usage: %s [--csv] [--branches N] [--mass-ratio MU]\n",
                 argv[0]);
-        return 2;
+        return help ? 0 : 2;
     }
     enum { FIRST = 30, STEP = 5, COUNT = 12 }; /* 30, 35, ..., 85 degrees */
     grn_quasiparticle_result rows[COUNT];

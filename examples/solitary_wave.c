@@ -69,11 +69,19 @@ static int advised_step(options *o)
     return rc == GRN_OK ? 0 : -1;
 }
 
+#define USAGE                                                                                      \
+    "usage: solitary_wave [--n N] [--vimp V] [--k K] [--dt S|auto] [--csv] [--trace FILE]\n"
+
+/* 0 to run, 1 after --help (usage printed), -1 on a bad option. */
 static int parse_options(int argc, char **argv, options *o)
 {
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         double x;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(USAGE, stdout);
+            return 1;
+        }
         if (strcmp(a, "--csv") == 0) {
             o->csv = 1;
             continue;
@@ -87,6 +95,12 @@ static int parse_options(int argc, char **argv, options *o)
             o->dt_auto = 1;
             i++;
             continue;
+        }
+        const int numeric = strcmp(a, "--n") == 0 || strcmp(a, "--vimp") == 0 ||
+                            strcmp(a, "--k") == 0 || strcmp(a, "--dt") == 0;
+        if (!numeric) {
+            fprintf(stderr, "solitary_wave: unknown option or missing value: %s\n" USAGE, a);
+            return -1;
         }
         if (!val || parse_double(val, &x) != 0) {
             fprintf(stderr, "solitary_wave: %s needs a positive number\n", a);
@@ -102,9 +116,7 @@ static int parse_options(int argc, char **argv, options *o)
             o->dt = x;
             o->dt_auto = 0;
         } else {
-            fprintf(stderr, "solitary_wave: unknown option or bad value: %s %s\n"
-                            "usage: solitary_wave [--n N] [--vimp V] [--k K] [--dt S|auto] [--csv] [--trace FILE]\n",
-                    a, val);
+            fprintf(stderr, "solitary_wave: unknown option or bad value: %s %s\n" USAGE, a, val);
             return -1;
         }
         i++;
@@ -249,8 +261,9 @@ int main(int argc, char **argv)
 {
     options o = {50, 1.0, GRN_PAPER_HERTZ_K, 1e-9, 0, NULL, 0};
     result r;
-    if (parse_options(argc, argv, &o) != 0)
-        return 2;
+    const int parsed = parse_options(argc, argv, &o);
+    if (parsed != 0)
+        return parsed > 0 ? 0 : 2;
     if (run(&o, &r) != 0)
         return 1;
     if (o.csv) {

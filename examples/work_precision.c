@@ -128,11 +128,12 @@ static int scene_build(scene *s, scene_id id, double k, double vimp)
 static void scene_free(scene *s) { grn_network_destroy(s->net); }
 
 /* ---- dopri5 at a chosen tolerance -------------------------------------------------
- * A simulation runs its integrator type at the type's default tolerances
- * (grn_sim_options has no tolerance). These wrapper types run dopri5 at
- * rtol = tol and atol = tol v_imp tau, one type per tolerance of the chart;
- * the one with a huge tolerance accepts every step, i.e. runs the
- * Dormand-Prince formula at fixed steps (for the stability map).
+ * A scene measurement runs its integrator type at the type's default
+ * tolerances (grn_scene_options has none; grn_sim_options has rtol and
+ * atol, but the scene creates its own simulations). These wrapper types
+ * run dopri5 at rtol = tol and atol = tol v_imp tau, one type per tolerance
+ * of the chart; the one with a huge tolerance accepts every step, i.e. runs
+ * the Dormand-Prince formula at fixed steps (for the stability map).
  */
 
 static size_t tol_workspace(size_t n) { return grn_integrator_dopri5->workspace_size(n); }

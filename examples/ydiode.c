@@ -268,10 +268,11 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
     if (strcmp(opt, "--settle") == 0) {
         if (parse_positive(opt, val, &a->settle) != 0)
             return 2;
-        if (!(a->settle > GRN_SCENE_DRIFT_TAU))
-            return usage_error("--settle must exceed the %s tau of the drift window",
-                               "10");
-        return 0;
+        if (a->settle > GRN_SCENE_DRIFT_TAU)
+            return 0;
+        char drift[32];
+        snprintf(drift, sizeof drift, "%g", GRN_SCENE_DRIFT_TAU);
+        return usage_error("--settle must exceed the %s tau of the drift window", drift);
     }
     if (strcmp(opt, "--vimp") == 0)
         return parse_positive(opt, val, &a->vimp) == 0 ? 0 : 2;
@@ -321,6 +322,18 @@ static int advised_step(args *a)
     return 2;
 }
 
+/* Whether opt is one of the options that take a value (parse_valued()). */
+static int takes_value(const char *opt)
+{
+    static const char *const valued[] = {
+        "--alpha", "--sweep", "--direction", "--model", "--integrator", "--n",     "--dt",
+        "--settle", "--vimp", "--k", "--threads", "--shard", "--trace", "--junction-trace"};
+    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
+        if (strcmp(opt, valued[k]) == 0)
+            return 1;
+    return 0;
+}
+
 static int parse_args(int argc, char **argv, args *a)
 {
     int have_angle = 0;
@@ -340,6 +353,8 @@ static int parse_args(int argc, char **argv, args *a)
         }
         if (strncmp(opt, "--", 2) != 0)
             return usage_error("unexpected argument '%s'", opt);
+        if (!takes_value(opt))
+            return usage_error("unknown option '%s'", opt);
         if (i + 1 >= argc)
             return usage_error("%s needs a value", opt);
         int rc = parse_valued(opt, argv[++i], a, &have_angle);
@@ -672,7 +687,7 @@ static void print_header(const args *a, const row *first)
            a->n, a->k, a->vimp);
     printf("  integrator %s, dt = %g s, model %s; tau = %.4g us, energies %g tau after t0\n\n",
            a->integrator->name, a->dt, grn_scene_model_name(a->model), first->r.tau * 1e6,
-           GRN_SCENE_SETTLE_TAU);
+           a->settle);
 }
 
 static double eta_of(double tm, double tp) { return (tm - tp) / (tm + tp); }

@@ -29,6 +29,7 @@ endif()
 include("${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/dispatch.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake")
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/extra.cmake")
   include("${CMAKE_CURRENT_SOURCE_DIR}/extra.cmake")
