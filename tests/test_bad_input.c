@@ -13,9 +13,6 @@
  * Functions that cannot fail get one case each with their edge value
  * (unknown status, NULL, an unknown enumerator) and the documented result.
  *
- * Cases marked "library disagrees" expect the code (or message) the header
- * documents; the library returns another one.
- *
  * Functions that take a const object (the count, property and lookup
  * getters of networks, chains and simulations, the energy functions of
  * probe.h, grn_integrator_get_tolerance()) record no message (status.h), so
@@ -894,7 +891,7 @@ static int valid_chain(fixture *fx)
     X(M, add_axis_zero, "grn_chain_add: axis (0, 0)", GRN_EINVAL, ERR_NET, CHAIN_WITH(s.axis[0] = 0.0)) \
     X(M, add_axis_nan, "grn_chain_add: axis y NaN", GRN_EINVAL, ERR_NET, CHAIN_WITH(s.axis[1] = NAN)) \
     X(M, add_axis_inf, "grn_chain_add: axis x +inf", GRN_EINVAL, ERR_NET, CHAIN_WITH(s.axis[0] = INFINITY)) \
-    /* library disagrees: returns GRN_EINVAL for a law of a future vtable ABI */ \
+    /* chain.h: a law type of another ABI version is GRN_EVERSION */ \
     X(M, add_law_future, "grn_chain_add: law vtable abi_version ABI + 1", GRN_EVERSION, ERR_NET, CHAIN_WITH(s.law = future_law())) \
     X(M, add_law_k_neg, "grn_chain_add: law type NULL with k -1", GRN_EINVAL, ERR_NET, CHAIN_WITH(s.law.params[0] = -1.0)) \
     X(M, add_law_k_nan, "grn_chain_add: law type NULL with k NaN", GRN_EINVAL, ERR_NET, CHAIN_WITH(s.law.params[0] = NAN)) \
@@ -1053,10 +1050,10 @@ static int valid_integrator(fixture *fx)
     X(M, reset_n_zero, "grn_integrator_reset: sys->n 0", GRN_EINVAL, ERR_IT, SYS_WITH(sys.n = 0) return reset_it(fx, sys, 0.0, 1.0);) \
     X(M, reset_accel_null, "grn_integrator_reset: sys->accel NULL", GRN_EINVAL, ERR_IT, \
       SYS_WITH(sys.accel = NULL) return reset_it(fx, sys, 0.0, 1.0);) \
-    /* library disagrees: grn_system::ranges is not checked (reset returns GRN_OK) */ \
+    /* integrator.h: reset rejects NULL ranges (n_ranges > 0) with GRN_EINVAL */ \
     X(M, reset_ranges_null, "grn_integrator_reset: n_ranges 1, ranges NULL", GRN_EINVAL, ERR_IT, \
       SYS_WITH(sys.n_ranges = 1) return reset_it(fx, sys, 0.0, 1.0);) \
-    /* library disagrees: ranges beyond n are not checked (reset returns GRN_OK) */ \
+    /* integrator.h: reset rejects a range beyond n with GRN_EINVAL */ \
     X(M, reset_ranges_out, "grn_integrator_reset: range [0, 2) beyond n 1", GRN_EINVAL, ERR_IT, \
       static const size_t r[2] = {0, 2}; SYS_WITH(sys.n_ranges = 1; sys.ranges = r) return reset_it(fx, sys, 0.0, 1.0);) \
       X(M, step_null, "grn_integrator_step: it NULL", GRN_EINVAL, ERR_NONE, \
@@ -1381,8 +1378,8 @@ static int valid_probe(fixture *fx)
       const size_t g[1] = {0}; return grn_probe_grains_energy(fx->sim, 1, g, NULL);) \
     X(M, energy_error_null, "grn_probe_energy_error: sim NULL", GRN_EINVAL, ERR_NONE, return grn_probe_energy_error(NULL, &fx->out.d[0]);) \
     X(M, energy_error_out_null, "grn_probe_energy_error: error NULL", GRN_EINVAL, ERR_NONE, return grn_probe_energy_error(fx->sim, NULL);) \
-    /* library disagrees (trace_create cases with ERR_SIM): grn_probe_trace_create() */ \
-    /* leaves no message in grn_sim_last_error() for any invalid argument */ \
+    /* trace_create cases with ERR_SIM: grn_probe_trace_create() leaves a message */ \
+    /* in grn_sim_last_error() for an invalid argument */ \
     X(M, trace_out_null, "grn_probe_trace_create: out NULL", GRN_EINVAL, ERR_SIM, \
       const size_t g[1] = {0}; return grn_probe_trace_create(NULL, fx->sim, 1, g, 1);) \
     X(M, trace_sim_null, "grn_probe_trace_create: sim NULL", GRN_EINVAL, ERR_NONE, \
@@ -1401,8 +1398,8 @@ static int valid_probe(fixture *fx)
       return grn_probe_trace_size(NULL, &fx->out.z[0], &fx->out.z[1]);) \
     X(M, trace_data_null, "grn_probe_trace_data: probe NULL", GRN_EINVAL, ERR_NONE, \
       return grn_probe_trace_data(NULL, &fx->out.dp[0], &fx->out.dp[1], &fx->out.dp[2]);) \
-    /* library disagrees (gaps_create cases with ERR_SIM): grn_probe_gaps_create() */ \
-    /* leaves no message in grn_sim_last_error() for any invalid argument */ \
+    /* gaps_create cases with ERR_SIM: grn_probe_gaps_create() leaves a message */ \
+    /* in grn_sim_last_error() for an invalid argument */ \
     X(M, gaps_out_null, "grn_probe_gaps_create: out NULL", GRN_EINVAL, ERR_SIM, \
       const size_t c[1] = {0}; return grn_probe_gaps_create(NULL, fx->sim, 1, c);) \
     X(M, gaps_sim_null, "grn_probe_gaps_create: sim NULL", GRN_EINVAL, ERR_NONE, \
@@ -1656,8 +1653,8 @@ static int valid_yjunction(fixture *fx)
       return grn_yjunction_scene_roles(GRN_YJUNCTION_PLUS, NULL);) \
     X(M, strike_sim_null, "grn_yjunction_strike: sim NULL", GRN_EINVAL, ERR_NONE, \
       return grn_yjunction_strike(NULL, &fx->ylayout, GRN_YJUNCTION_PLUS, 1.0);) \
-    /* library disagrees (layout NULL, scene 3): grn_yjunction_strike() leaves no */ \
-    /* message in grn_sim_last_error() */ \
+    /* layout NULL, scene 3: grn_yjunction_strike() leaves a message in */ \
+    /* grn_sim_last_error() */ \
     X(M, strike_layout_null, "grn_yjunction_strike: layout NULL", GRN_EINVAL, ERR_YSIM, \
       return grn_yjunction_strike(fx->ysim, NULL, GRN_YJUNCTION_PLUS, 1.0);) \
     X(M, strike_scene, "grn_yjunction_strike: scene 3", GRN_EINVAL, ERR_YSIM, return y_strike(fx, (grn_yjunction_scene)3, 1.0);) \

@@ -253,7 +253,7 @@ static void test_harmonic_exact(void **state)
     assert_true(ef <= 1.5 * ec * pow(4.0, -type->order) + 64.0 * (double)nf * DBL_EPSILON);
 }
 
-/* Observed order on a Kepler orbit of eccentricity 0.1, one period. */
+/* Observed order on a Kepler orbit of eccentricity KEPLER_ECC (0.2), one period. */
 static void test_order_kepler(void **state)
 {
     const grn_integrator_type *type = state_type(state);

@@ -498,10 +498,8 @@ static void test_chain_with_versioned_law_is_rejected(void **state)
     s.n = 3;
     s.law.type = &future;
     counts before = get_counts(net);
-    int rc = grn_chain_add(net, &s, NULL);
-    /* chain.h lists GRN_EVERSION for struct_size only; add_contact reports
-     * a law's version as GRN_EVERSION. Either is a rejection. */
-    assert_true(rc == GRN_EVERSION || rc == GRN_EINVAL);
+    /* chain.h: GRN_EVERSION for a law type of another ABI version */
+    assert_status(grn_chain_add(net, &s, NULL), GRN_EVERSION);
     assert_counts(net, before);
     grn_network_destroy(net);
 }

@@ -261,7 +261,9 @@ static void test_gamma_continuous_at_one(void **state)
 /*
  * The transfer of one elastic collision from first principles: m1 at speed
  * v hits m2 at rest; v1' = (m1 - m2) v / (m1 + m2), v2' = 2 m1 v / (m1 + m2)
- * conserve momentum and energy (checked), and T = m2 v2'^2 / (m1 v^2).
+ * (the solution of momentum and energy conservation), T = m2 v2'^2 /
+ * (m1 v^2), and what m1 keeps, (v1' / v)^2, is 1 - T. For m1 < m2 that kept
+ * share is what Eq. 5 reflects: gamma_R(m1 / m2).
  */
 static void test_collision_from_conservation_laws(void **state)
 {
@@ -272,12 +274,16 @@ static void test_collision_from_conservation_laws(void **state)
     for (size_t i = 0; i < sizeof m1 / sizeof m1[0]; i++) {
         const double s = m1[i] + m2[i];
         const double v1 = (m1[i] - m2[i]) * v / s, v2 = 2.0 * m1[i] * v / s;
-        const double p0 = m1[i] * v, e0 = 0.5 * m1[i] * v * v;
-        assert_rel(m1[i] * v1 + m2[i] * v2, p0, 1e-14);
-        assert_rel(0.5 * m1[i] * v1 * v1 + 0.5 * m2[i] * v2 * v2, e0, 1e-14);
+        const double e0 = 0.5 * m1[i] * v * v, kept = (v1 / v) * (v1 / v);
         double t = SENTINEL;
         assert_int_equal(grn_quasiparticle_collision_transfer(m1[i] / m2[i], &t), GRN_OK);
         assert_near(t, 0.5 * m2[i] * v2 * v2 / e0, TOL);
+        assert_near(1.0 - t, kept, TOL);
+        if (m1[i] < m2[i]) {
+            double gr = SENTINEL;
+            assert_int_equal(grn_quasiparticle_gamma_r(m1[i] / m2[i], &gr), GRN_OK);
+            assert_near(gr, kept, TOL);
+        }
     }
 }
 

@@ -93,41 +93,60 @@ static void test_bookkeeping_both_directions(void **state)
         }
 }
 
-/* The far end, the tail and the leading fraction in "+" at 85 degrees,
- * whose full-amplitude reflection is the earliest to run back toward the
- * tail: the default settle time ends before it arrives, a longer one does
- * not, and the result says so. */
+/*
+ * "+" at 85 degrees, whose reflection is nearly total (quasi-particle
+ * gamma_R = ((1 - b) / (1 + b))^2 = 0.94, b = beta+ = 2 cos^2(85) = 0.015)
+ * and the earliest to run back past grain 40 into the tail (82 tau after
+ * t0, scene.h). With the default settle time (75 tau) it has not arrived:
+ * check_clean() (nothing at the far ends or in the tail, the leading
+ * fraction, t_end). With 120 tau it has been in the tail for 38 tau, at
+ * about 1.25 tau per grain (a grain per 2 us, tau = 1.6 us) long enough to
+ * cross its ten grains: most of gamma_R is tail exchange (> gamma_R / 2
+ * leaves room for pulses trailing the front), the result says so and its
+ * bookkeeping still closes. gamma_r - gamma_r_direct is the tail exchange
+ * plus the precursor's energy outside the incident chains at t0 (scene.h),
+ * far below round-off: 1e-12, as in check_bookkeeping().
+ */
 static void test_settle_time_checks(void **state)
 {
     (void)state;
+    grn_scene_result r = measure(85.0, GRN_YJUNCTION_PLUS, GRN_SCENE_MODEL_AXIAL, 1e-9);
+    check_clean(&r);
+    check_bookkeeping(&r);
     grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
     grn_network *net = tu_paper_y(85.0, &y);
     grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
     o.model = GRN_SCENE_MODEL_AXIAL;
     o.settle_tau = 120.0;
-    grn_scene_result r = GRN_SCENE_RESULT_INIT;
-    assert_int_equal(grn_scene_measure(net, &y, &o, &r, NULL, 0), GRN_OK);
-    assert_true(r.tail_exchange > 0.1);
-    check_bookkeeping(&r);
+    grn_scene_result longer = GRN_SCENE_RESULT_INIT;
+    assert_int_equal(grn_scene_measure(net, &y, &o, &longer, NULL, 0), GRN_OK);
+    assert_near(longer.t_end - longer.t0, 120.0 * longer.tau, 4.0 * DBL_EPSILON * longer.t_end);
+    assert_true(longer.tail_exchange > 0.5 * longer.gamma_r);
+    assert_near(longer.gamma_r - longer.gamma_r_direct, longer.tail_exchange, 1e-12);
+    check_bookkeeping(&longer);
     grn_network_destroy(net);
 }
 
-/* The heavy-light side: beta+ = 2 cos^2(alpha) >= 1.17 for alpha <= 40
- * degrees, where the quasi-particle theory transmits everything. */
 /* "-" at 70 degrees: MC 1 is still flying back into the junction at t_end
- * (its contact open and closing), and that energy is what gamma_R holds:
- * approaching_fraction says so. Where everything has left the junction
- * ("+" at 60 degrees) nothing approaches it. */
+ * (its contact open and closing), and that energy is what gamma_R holds
+ * (docs/validation.md: these runs' "reflection" is MC 1, not a wave):
+ * approaching_fraction is above the 1e-3 at which scene.h calls a partition
+ * unsettled, and most of gamma_R (> gamma_R / 2). Where everything has left
+ * the junction ("+" at 60 degrees) no wave's worth of energy approaches it:
+ * below NOTHING_ARRIVED. */
 static void test_energy_approaching_the_junction_is_reported(void **state)
 {
     (void)state;
     grn_scene_result steep = measure(70.0, GRN_YJUNCTION_MINUS, GRN_SCENE_MODEL_PLANAR, 1e-9);
-    assert_true(steep.approaching_fraction > 1e-3); /* 0.0179 at dt = 1 ns */
+    assert_true(steep.approaching_fraction > 1e-3);
+    assert_true(steep.approaching_fraction > 0.5 * steep.gamma_r);
     assert_true(steep.approaching_fraction <= steep.gamma_r + 1e-6);
     grn_scene_result clean = measure(60.0, GRN_YJUNCTION_PLUS, GRN_SCENE_MODEL_AXIAL, 1e-9);
-    assert_true(clean.approaching_fraction < 1e-5); /* the grains leave the junction */
+    assert_below(clean.approaching_fraction, NOTHING_ARRIVED);
 }
 
+/* The heavy-light side: beta+ = 2 cos^2(alpha) >= 1.17 for alpha <= 40
+ * degrees, where the quasi-particle theory transmits everything. */
 static void test_heavy_light_transmits(void **state)
 {
     (void)state;

@@ -961,6 +961,54 @@ static void test_grain_energies_sum_to_the_total(void **state)
     grn_network_destroy(net);
 }
 
+/*
+ * The split of probe.h: each contact's energy goes half to each of its two
+ * grains. Three grains at rest positions d, 2d, 3d, pressed by overlaps
+ * z01 = 1 um and z12 = 0.5 um (u = z01, 0, -z12 along +x; the axial overlap
+ * is u_i - u_j, as the rest overlap of touching grains is exactly 0,
+ * network.h), with velocities whose squares are exact. The middle grain must
+ * get half of each contact, the end grains half of their one contact, the
+ * contact energies computed here from the Hertz law U = (2/5) k z^{5/2}.
+ * The library's U and pow() differ by a few roundings of U, the sums add
+ * two more: 16 eps relative.
+ */
+static void test_grain_energies_split_each_contact_in_half(void **state)
+{
+    fixture *f = *state;
+    size_t ch;
+    f->net = small_chain(3, &ch);
+    f->sim = tu_sim(f->net, 1e-9, GRN_MODEL_AXIAL);
+    const double z01 = 1e-6, z12 = 0.5e-6;
+    const double u[3] = {z01, 0.0, -z12}, v[3] = {0.5, -0.25, 0.125};
+    for (size_t g = 0; g < 3; g++) {
+        const double ug[2] = {u[g], 0.0}, vg[2] = {v[g], 0.0};
+        assert_ok(grn_sim_set_displacement(f->sim, g, ug));
+        assert_ok(grn_sim_set_velocity(f->sim, g, vg));
+    }
+    double U[2];
+    for (size_t c = 0; c < 2; c++) {
+        size_t i, j;
+        grn_force_law law;
+        assert_ok(grn_network_contact(f->net, c, &i, &j, &law));
+        assert_true(i == c && j == c + 1); /* contact c joins grains c and c + 1 */
+        assert_true(law.type == grn_force_hertz);
+        U[c] = 0.4 * law.params[0] * pow(c == 0 ? z01 : z12, 2.5);
+    }
+    double e[3], ek[3], sum = 0.0;
+    assert_ok(grn_probe_grain_energies(f->sim, e));
+    for (size_t g = 0; g < 3; g++) {
+        ek[g] = 0.5 * TU_MASS * v[g] * v[g];
+        sum += e[g];
+    }
+    assert_rel(e[0], ek[0] + 0.5 * U[0], 16.0 * DBL_EPSILON);
+    assert_rel(e[1], ek[1] + 0.5 * U[0] + 0.5 * U[1], 16.0 * DBL_EPSILON);
+    assert_rel(e[2], ek[2] + 0.5 * U[1], 16.0 * DBL_EPSILON);
+    double ep;
+    assert_ok(grn_probe_energy(f->sim, NULL, &ep));
+    assert_rel(ep, U[0] + U[1], 16.0 * DBL_EPSILON);
+    assert_rel(sum, tu_energy(f->sim), 16.0 * DBL_EPSILON);
+}
+
 static void test_grains_energy_of_a_listed_set_equals_its_region(void **state)
 {
     (void)state;
@@ -1228,6 +1276,7 @@ int main(void)
         cmocka_unit_test(test_energy_bound_is_enforced_at_the_end_of_a_call),
         cmocka_unit_test(test_region_energies_add_up_to_the_total),
         cmocka_unit_test(test_grain_energies_sum_to_the_total),
+        fixture_test(test_grain_energies_split_each_contact_in_half),
         cmocka_unit_test(test_grains_energy_of_a_listed_set_equals_its_region),
         cmocka_unit_test(test_energy_probes_reject_bad_input),
         fixture_test(test_grains_energy_rejects_a_repeated_grain),

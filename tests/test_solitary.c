@@ -387,16 +387,24 @@ static void test_straight_chain_has_zero_junction_displacement(void **state)
 }
 
 /* Positive control for the measure above: a junction grain free in the
- * plane, joined to chains along +x and +y. Struck from the +x chain, the
- * junction grain moves, and the measure is the largest |u|/d it reached, so
- * at least the current one; the chain grains stay non-junction grains. */
+ * plane, joined to chains along +x (10 grains), +y (10) and -x (20). The +x
+ * and -x chains are struck at once: the wave from +x arrives first and
+ * shifts the junction grain along -x by one wave's shift (about v_imp times
+ * the ~2 us the wave takes per grain, 2 um = 4e-4 d), the one from -x comes
+ * later and shifts it back. So |u|/d peaks and falls, and the measure must
+ * be the peak, not the current value. It is sampled after every step, as
+ * the library tracks it (src/sim.c track_junctions: (|u|/d)^2 per step);
+ * both take the squared ratio of the same displacement, and sqrt() and the
+ * square of the result add a rounding each, so they agree within 4 eps. */
+#define JD_CAP_S 200e-6     /* the return wave is back at about 40 us */
+#define JD_SHIFTED 1e-5     /* |u|/d far above the precursor, below one shift */
 static void test_junction_grain_displacement_is_tracked(void **state)
 {
     (void)state;
     grn_network *net = NULL;
     assert_ok(grn_network_create(&net));
     const double origin[2] = {0.0, 0.0};
-    size_t hub, cx, cy;
+    size_t hub, cx, cy, cz;
     assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, origin, NULL, &hub));
     grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
     spec.n = 10;
@@ -405,7 +413,12 @@ static void test_junction_grain_displacement_is_tracked(void **state)
     spec.axis[0] = 0.0;
     spec.axis[1] = 1.0;
     assert_ok(grn_chain_add(net, &spec, &cy));
+    spec.n = 20;
+    spec.axis[0] = -1.0;
+    spec.axis[1] = 0.0;
+    assert_ok(grn_chain_add(net, &spec, &cz));
     const grn_model models[2] = {GRN_MODEL_AXIAL, GRN_MODEL_PLANAR};
+    const double d2 = TU_DIAMETER * TU_DIAMETER;
     for (int m = 0; m < 2; m++) {
         grn_sim *sim = tu_sim(net, DT_PAPER, models[m]);
         int flag = -1;
@@ -414,13 +427,29 @@ static void test_junction_grain_displacement_is_tracked(void **state)
         assert_ok(grn_sim_is_junction(sim, tu_chain_grain(net, cx, 1), &flag));
         assert_int_equal(flag, 0);
         assert_ok(grn_sim_strike_chain(sim, cx, V_IMP));
-        assert_ok(grn_sim_advance_to(sim, 40e-6));
-        double u[2], jd = TU_SENTINEL;
-        assert_ok(grn_sim_displacement(sim, hub, u));
+        assert_ok(grn_sim_strike_chain(sim, cz, V_IMP));
+        const unsigned long long cap = (unsigned long long)llround(JD_CAP_S / DT_PAPER);
+        double u[2], max2 = 0.0, ux_at_max = 0.0, now2 = 0.0;
+        unsigned long long k = 0;
+        /* until past the peak: |u|/d below half its maximum */
+        while (k < cap && !(max2 > JD_SHIFTED * JD_SHIFTED && now2 < 0.25 * max2)) {
+            assert_ok(grn_sim_step(sim, 1));
+            k++;
+            assert_ok(grn_sim_displacement(sim, hub, u));
+            now2 = (u[0] * u[0] + u[1] * u[1]) / d2;
+            if (now2 > max2) {
+                max2 = now2;
+                ux_at_max = u[0];
+            }
+        }
+        assert_true(k < cap); /* the peak was passed */
+        assert_true(ux_at_max < 0.0); /* pushed along -x by the first wave */
+        double jd = TU_SENTINEL;
         assert_ok(grn_sim_junction_displacement(sim, &jd));
-        assert_true(u[0] < 0.0); /* pushed along -x by the wave */
-        assert_true(jd >= hypot(u[0], u[1]) / TU_DIAMETER);
-        assert_true(jd > 0.0 && jd < 1e-2);
+        assert_rel(jd * jd, max2, 4.0 * DBL_EPSILON);
+        assert_true(jd > sqrt(now2));
+        print_message("    %s: peak |u|/d = %.3e, %.3e at %.1f us\n", m ? "planar" : "axial", jd,
+                      sqrt(now2), (double)k * DT_PAPER * 1e6);
         grn_sim_destroy(sim);
     }
     grn_network_destroy(net);

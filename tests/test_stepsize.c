@@ -241,9 +241,13 @@ static void test_advised_step_reaches_the_target_on_the_chain(void **state)
     const double ref = reference_amplitude(tau, &spread);
     assert_below(spread, 1e-2 * targets[2]);
     const grn_integrator_type *fixed_types[MAX_TYPES];
-    size_t n = fixed_step_types(fixed_types);
+    size_t n = fixed_step_types(fixed_types), checked = 0, calibrated = 0;
+    const size_t n_targets = sizeof targets / sizeof targets[0];
     for (size_t k = 0; k < n; k++)
-        for (size_t j = 0; j < sizeof targets / sizeof targets[0]; j++)
+        for (size_t j = 0; j < n_targets; j++) {
+            grn_stepsize_model md = GRN_STEPSIZE_MODEL_INIT;
+            assert_ok(grn_stepsize_model_get(fixed_types[k], GRN_STEPSIZE_AMPLITUDE, &md));
+            calibrated += targets[j] >= md.error_min ? 2 : 0; /* both scales */
             for (int sc = 0; sc < 2; sc++) {
                 double t_sc, dt;
                 assert_ok(grn_force_law_hertz(scales[sc][0], &law));
@@ -253,6 +257,7 @@ static void test_advised_step_reaches_the_target_on_the_chain(void **state)
                 if (rc == GRN_EDOMAIN)
                     continue; /* beyond this method's calibration */
                 assert_ok(rc);
+                checked++;
                 double err = fabs(amplitude(fixed_types[k], scales[sc][0], scales[sc][1], dt) - ref);
                 if (!(err + spread <= targets[j])) {
                     print_error("%s, target %g (k = %g, v_imp = %g): dt = %g s, error %.3g\n",
@@ -261,6 +266,13 @@ static void test_advised_step_reaches_the_target_on_the_chain(void **state)
                     fail();
                 }
             }
+        }
+    /* Skipped (GRN_EDOMAIN) are exactly the targets below a model's
+     * error_min (stepsize.h). Every method's amplitude model reaches below
+     * the smallest target, 1e-7 (the largest error_min, position_verlet's
+     * C dt_tau_min^p, is 1.6e-8), so none is skipped: all are checked. */
+    assert_int_equal(checked, calibrated);
+    assert_int_equal(checked, n * n_targets * 2);
 }
 
 /* gamma_T of the Y at 60 degrees "+" with the paper's protocol. */

@@ -86,10 +86,17 @@ static void test_paper_geometry(void **state)
     assert_int_equal(grn_network_chain_count(net, &n), GRN_OK);
     assert_int_equal(n, 3);
 
-    double pos[2], ax[2];
+    double pos[2], ax[2], m, r;
     assert_int_equal(y.junction, 0);
-    assert_int_equal(grn_network_grain(net, y.junction, NULL, NULL, pos, ax), GRN_OK);
+    assert_int_equal(grn_network_grain(net, y.junction, &m, &r, pos, ax), GRN_OK);
     assert_true(pos[0] == 0.0 && pos[1] == 0.0 && ax[0] == 0.0 && ax[1] == 0.0);
+    /* The paper's junction grain is the same sphere as the chain grains:
+     * options.mass (0.517 g, yjunction.h) and d = 5.0 mm. Stored values are
+     * copies of the options, so they compare exactly. */
+    assert_true(m == 0.517e-3 && r == 0.5 * D);
+    assert_true(y.junction_mass == 0.517e-3);
+    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
+        assert_true(y.mass[c] == 0.517e-3);
     const double mc[2] = {-1.0, 0.0}, tbc[2] = {cos(a), sin(a)}, bbc[2] = {cos(a), -sin(a)};
     check_chain_positions(net, &y, GRN_YJUNCTION_MC, mc);
     check_chain_positions(net, &y, GRN_YJUNCTION_TBC, tbc);
