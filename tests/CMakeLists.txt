@@ -28,6 +28,7 @@ endif()
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/api_docs.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/dispatch.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake")
 
