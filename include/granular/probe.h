@@ -26,7 +26,7 @@ extern "C" {
 
 /**
  * Total kinetic and contact potential energy, J. Either output may be NULL.
- * @return GRN_OK, GRN_EINVAL or GRN_EUNSTABLE
+ * @return GRN_OK, GRN_EINVAL, GRN_EUNSTABLE or GRN_ENOMEM
  */
 GRN_API int grn_probe_energy(const grn_sim *sim, double *kinetic,
                              double *potential);

@@ -189,8 +189,9 @@ GRN_API int grn_scene_tau(const grn_yjunction_layout *layout, double vimp, doubl
 /**
  * Run the protocol on a network that holds a Y (file comment). Creates the
  * simulation(s) it needs and frees them. Validation: NULL (GRN_EINVAL),
- * struct sizes (GRN_EVERSION), an unknown scene or model, vimp, dt,
- * settle_tau, drift_tau or auto_threshold not finite and > 0 (GRN_EINVAL),
+ * struct sizes (GRN_EVERSION), an unknown scene or model, sleep not 0 or 1,
+ * vimp, dt, settle_tau, drift_tau or auto_threshold not finite and > 0
+ * (GRN_EINVAL),
  * timing_grain and lead_grains not 1 <= timing_grain < lead_grains < N of
  * every incident chain (GRN_EDOMAIN).
  * @param message if not NULL, receives a description of a failure

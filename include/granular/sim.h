@@ -162,6 +162,8 @@ GRN_API int grn_sim_step(grn_sim *sim, unsigned long long n);
 /**
  * Advance to time t_end (>= current time): steps of dt, the last one
  * shortened so that the time is t_end.
+ * @return GRN_OK, GRN_EINVAL (NULL, t_end not finite or before the current
+ *         time), GRN_EUNSTABLE or GRN_ENOMEM (a probe could not grow)
  */
 GRN_API int grn_sim_advance_to(grn_sim *sim, double t_end);
 
@@ -182,8 +184,10 @@ GRN_API int grn_sim_advance_to_peak(grn_sim *sim, size_t g, double t_limit,
                                     double *t_peak, double *v_peak);
 
 /**
- * Number of degrees of freedom that are stepped now: all of them unless
- * grains sleep (grn_sim_options::sleep), else those awake.
+ * Number of degrees of freedom the last step stepped: all of them unless
+ * grains sleep (grn_sim_options::sleep), else those awake then; all of
+ * them before the first step after a reset. A grain whose state is set
+ * through the API wakes at the next step, and counts from then on.
  * @return GRN_OK or GRN_EINVAL
  */
 GRN_API int grn_sim_awake_count(const grn_sim *sim, size_t *awake_dofs);
