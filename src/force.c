@@ -158,7 +158,9 @@ int grn_force_hertz_k(double E, double nu, double diameter, double *k)
     if (!k || !grn__positive(E) || !grn__positive(diameter) || !isfinite(nu) ||
         nu <= -1.0 || nu >= 0.5)
         return GRN_EINVAL;
-    double Y = E / (1.0 - nu * nu);
-    *k = Y * sqrt(diameter) / 3.0;
+    const double Y = E / (1.0 - nu * nu), kk = Y * sqrt(diameter) / 3.0;
+    if (!(isfinite(kk) && kk > 0.0))
+        return GRN_EDOMAIN; /* overflow or underflow of valid inputs */
+    *k = kk;
     return GRN_OK;
 }

@@ -64,7 +64,7 @@ enum { DP_V = 0, DP_A = STAGES, DP_QS = 2 * STAGES, DP_ARRAYS };
 
 static size_t dopri5_workspace(size_t n)
 {
-    return offsetof(dopri5_ws, data) + DP_ARRAYS * n * sizeof(double);
+    return grn__workspace_bytes(offsetof(dopri5_ws, data), DP_ARRAYS, n);
 }
 
 static int dopri5_set_tolerance(void *ws, double rtol, double atol)

@@ -52,7 +52,7 @@ static double *r_k(gear5_ws *w, size_t n, int k) { return w->data + (size_t)(G_R
 
 static size_t gear5_workspace(size_t n)
 {
-    return offsetof(gear5_ws, data) + G_ARRAYS * n * sizeof(double);
+    return grn__workspace_bytes(offsetof(gear5_ws, data), G_ARRAYS, n);
 }
 
 static int gear5_init(void *ws, const grn_system *sys, grn_integrator_stats *stats,

@@ -2,6 +2,7 @@
 #ifndef GRN_INTEGRATOR_INTERNAL_H
 #define GRN_INTEGRATOR_INTERNAL_H
 
+#include <stdint.h>
 #include <string.h>
 
 #include "granular/integrator.h"
@@ -16,6 +17,16 @@ struct grn_integrator {
     double rtol, atol;     /* tolerances passed to set_tolerance (adaptive types) */
     char err[GRN_ERRMSG_SIZE];
 };
+
+/* Bytes of a workspace of a header and `arrays` arrays of n doubles, or
+ * SIZE_MAX when that does not fit in a size_t (the allocation then fails:
+ * GRN_ENOMEM, rather than a wrapped, too small workspace). */
+static inline size_t grn__workspace_bytes(size_t header, size_t arrays, size_t n)
+{
+    if (arrays != 0 && n > (SIZE_MAX - header) / arrays / sizeof(double))
+        return SIZE_MAX;
+    return header + arrays * n * sizeof(double);
+}
 
 /* How many contacts a step of a sparse type can reach; 0 when the type is
  * not sparse (or too old to say). */

@@ -85,7 +85,7 @@ int grn__rk4_advance(const grn_system *sys, grn_integrator_stats *stats, double 
     return GRN_OK;
 }
 
-static size_t rk4_workspace(size_t n) { return RK4_ARRAYS * n * sizeof(double); }
+static size_t rk4_workspace(size_t n) { return grn__workspace_bytes(0, RK4_ARRAYS, n); }
 
 static int rk4_init(void *ws, const grn_system *sys, grn_integrator_stats *stats,
                     double t, const double *q, const double *v)

@@ -15,7 +15,7 @@ typedef struct splitting_ws {
 
 size_t grn__splitting_workspace(size_t n)
 {
-    return offsetof(splitting_ws, a) + n * sizeof(double);
+    return grn__workspace_bytes(offsetof(splitting_ws, a), 1, n);
 }
 
 static int evaluate(splitting_ws *w, const grn_system *sys, grn_integrator_stats *stats,

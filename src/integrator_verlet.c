@@ -9,7 +9,7 @@
 #include "granular/integrator.h"
 #include "integrator_internal.h"
 
-static size_t verlet_workspace(size_t n) { return n * sizeof(double); }
+static size_t verlet_workspace(size_t n) { return grn__workspace_bytes(0, 1, n); }
 
 static int verlet_init(void *ws, const grn_system *sys, grn_integrator_stats *stats,
                        double t, const double *q, const double *v)

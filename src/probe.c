@@ -254,7 +254,7 @@ int grn_probe_trace_create(grn_probe **out, grn_sim *sim, size_t n, const size_t
     p->stride = stride;
     int rc = record(p, sim);
     if (rc == GRN_OK)
-        rc = grn__sim_add_observer(sim, record, destroy_from_sim, p, stride);
+        rc = grn__sim_add_observer(sim, record, NULL, destroy_from_sim, p, stride);
     if (rc != GRN_OK) {
         free_probe(p);
         return grn__fail(sim->err, rc, "creating a trace probe: %s", grn_strerror(rc));
@@ -359,6 +359,16 @@ static int watch_gaps(void *ctx, const grn_sim *s)
     return GRN_OK;
 }
 
+/* A state set from outside (and the state at creation) is a new starting
+ * point: the overlaps are taken afresh, with no event for the change. */
+static void restart_gaps(void *ctx, const grn_sim *s)
+{
+    grn_probe *p = ctx;
+    for (size_t k = 0; k < p->n_contacts; k++)
+        p->z_last[k] = contact_overlap(s, p->contacts[k]);
+    p->t_last = s->t;
+}
+
 static int check_contacts(grn_sim *sim, size_t n, const size_t *contacts)
 {
     for (size_t k = 0; k < n; k++)
@@ -398,10 +408,8 @@ int grn_probe_gaps_create(grn_probe **out, grn_sim *sim, size_t n, const size_t 
     }
     p->n_contacts = n;
     memcpy(p->contacts, contacts, n * sizeof *contacts);
-    for (size_t k = 0; k < n; k++)
-        p->z_last[k] = contact_overlap(sim, contacts[k]);
-    p->t_last = sim->t;
-    rc = grn__sim_add_observer(sim, watch_gaps, destroy_from_sim, p, 1);
+    restart_gaps(p, sim);
+    rc = grn__sim_add_observer(sim, watch_gaps, restart_gaps, destroy_from_sim, p, 1);
     if (rc != GRN_OK) {
         free_probe(p);
         return grn__fail(sim->err, rc, "out of memory for a gap probe");

@@ -54,8 +54,10 @@ static int check_beta(double beta, const double *out)
 /* 1-D elastic collision, m1 on m2 at rest: T = 4 m1 m2 / (m1 + m2)^2. */
 static double collision_transfer(double beta)
 {
-    const double s = 1.0 + beta;
-    return 4.0 * beta / (s * s);
+    /* T(beta) = T(1/beta): the form with b <= 1 cannot overflow (for beta
+     * near DBL_MAX, (1 + beta)^2 would) */
+    const double b = beta > 1.0 ? 1.0 / beta : beta, s = 1.0 + b;
+    return 4.0 * b / (s * s);
 }
 
 /* Reflected share of the same collision: ((m1 - m2) / (m1 + m2))^2. */

@@ -300,7 +300,7 @@ static int step_sampled(run *x, unsigned long long n, unsigned long long stride)
 {
     if (n == 0)
         return GRN_OK;
-    int rc = grn__sim_add_observer(x->sim, observe_linearisation, NULL, x, stride);
+    int rc = grn__sim_add_observer(x->sim, observe_linearisation, NULL, NULL, x, stride);
     if (rc != GRN_OK)
         return grn__fail(x->sim->err, rc, "out of memory for the linearisation sampler");
     rc = grn_sim_step(x->sim, n);
@@ -333,6 +333,10 @@ static int advance_sampled(run *x, double t_target)
         return GRN_OK;
     }
     double left = (t_target - t) / dt;
+    if (!(left < 0x1p63)) /* (the sampling stride, chunk / dt, is smaller) */
+        return grn__fail(x->sim->err, GRN_EDOMAIN,
+                         "%.3g steps of dt = %g s to t = %g s are too many to count", left, dt,
+                         t_target);
     unsigned long long n = left > 0.0 ? (unsigned long long)floor(left) : 0;
     unsigned long long stride = (unsigned long long)llround(chunk / dt);
     int rc = step_sampled(x, n, stride ? stride : 1);
@@ -505,7 +509,8 @@ static int measure_on(grn_sim *sim, const grn_yjunction_layout *y, const grn_sce
         return grn__fail(sim->err, rc, "no time unit for the contact law (%s)", grn_strerror(rc));
     grn_sim_grain_count(sim, &x.n_grains);
     for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
-        if (y->first[c] + y->n[c] > x.n_grains || y->junction >= x.n_grains)
+        if (y->first[c] >= x.n_grains || y->n[c] > x.n_grains - y->first[c] ||
+            y->junction >= x.n_grains)
             return grn__fail(sim->err, GRN_EINVAL,
                              "the simulation (%zu grains) does not hold the layout's Y",
                              x.n_grains);

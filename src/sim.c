@@ -183,9 +183,15 @@ static int setup_contacts(grn_sim *s, const grn_network *net)
         s->claw[c] = intern_law(s, &ct->law);
         double dx = s->ref[2 * j] - s->ref[2 * i], dy = s->ref[2 * j + 1] - s->ref[2 * i + 1];
         double L = sqrt(dx * dx + dy * dy);
+        if (!isfinite(L)) /* the squares overflowed: hypot() does not */
+            L = hypot(dx, dy);
         if (!(L > 0.0))
             return grn__fail(s->err, GRN_EINVAL, "contact %zu joins grains %zu and %zu at the same place",
                              c, i, j);
+        if (!isfinite(L))
+            return grn__fail(s->err, GRN_EINVAL,
+                             "contact %zu joins grains %zu and %zu too far apart to measure", c, i,
+                             j);
         double rsum = s->radius[i] + s->radius[j];
         double z0 = rsum - L;
         double scale = rsum + fabs(s->ref[2 * i]) + fabs(s->ref[2 * i + 1]) +
@@ -473,8 +479,15 @@ int grn_sim_is_junction(const grn_sim *s, size_t g, int *is_junction)
 /* ---- state ---------------------------------------------------------------- */
 
 /* The state changed from outside: the integrator and the energy reference
- * are set up again at the next step. */
-static void state_changed(grn_sim *s) { s->ready = 0; }
+ * are set up again at the next step, and the observers start from the new
+ * state (between stepping calls every position is up to date: finish_call()). */
+static void state_changed(grn_sim *s)
+{
+    s->ready = 0;
+    for (size_t k = 0; k < s->n_observers; k++)
+        if (s->observers[k].restart)
+            s->observers[k].restart(s->observers[k].ctx, s);
+}
 
 int grn_sim_reset(grn_sim *s)
 {
@@ -539,6 +552,11 @@ static int set_grain_vector(grn_sim *s, size_t g, const double x[2], double *dst
             return grn__fail(s->err, GRN_EINVAL,
                              "%s of grain %zu is not along its axis (%g, %g) in the axial model",
                              what, g, ax, ay);
+        if (!isfinite(along))
+            return grn__fail(s->err, GRN_EINVAL,
+                             "%s of grain %zu is too large: its component along the axis "
+                             "overflows",
+                             what, g);
         d[0] = along;
     }
     state_changed(s);
@@ -959,21 +977,27 @@ static double largest_speed(const grn_sim *s)
 }
 
 /* Vertex of the parabola through (t0, y0), (t1, y1), (t2, y2), t0 < t1 < t2,
- * y1 the largest: time and value of the maximum. */
+ * y1 the largest: time and value of the maximum; (t1, y1) itself when the
+ * parabola has no finite maximum (no curvature, or a step too short to
+ * change the time: t0 == t1 or t1 == t2). */
 static void parabola_peak(const double t[3], const double y[3], double *tp, double *yp)
 {
+    *tp = t[1];
+    *yp = y[1];
     double h0 = t[1] - t[0], h1 = t[2] - t[1];
+    if (!(h0 > 0.0 && h1 > 0.0))
+        return;
     double d0 = (y[1] - y[0]) / h0, d1 = (y[2] - y[1]) / h1;
     double curv = (d1 - d0) / (h0 + h1); /* half the second derivative */
-    if (!(curv < 0.0)) {
-        *tp = t[1];
-        *yp = y[1];
+    if (!(curv < 0.0))
         return;
-    }
     double slope1 = (d0 * h1 + d1 * h0) / (h0 + h1); /* derivative at t1 */
     double dt = -slope1 / (2.0 * curv);
-    *tp = t[1] + dt;
-    *yp = y[1] + slope1 * dt + curv * dt * dt;
+    const double t_vertex = t[1] + dt, y_vertex = y[1] + slope1 * dt + curv * dt * dt;
+    if (isfinite(t_vertex) && isfinite(y_vertex)) {
+        *tp = t_vertex;
+        *yp = y_vertex;
+    }
 }
 
 int grn_sim_advance_to_peak(grn_sim *s, size_t g, double t_limit, double *t_peak,
@@ -1022,13 +1046,14 @@ int grn_sim_advance_to_peak(grn_sim *s, size_t g, double t_limit, double *t_peak
 
 /* ---- observers ---------------------------------------------------------------------- */
 
-int grn__sim_add_observer(grn_sim *s, int (*fn)(void *, const grn_sim *), void (*destroy)(void *),
+int grn__sim_add_observer(grn_sim *s, int (*fn)(void *, const grn_sim *),
+                          void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
                           void *ctx, size_t stride)
 {
     if (grn__reserve((void **)&s->observers, &s->cap_observers, s->n_observers + 1,
                      sizeof(grn__observer)) != GRN_OK)
         return GRN_ENOMEM;
-    grn__observer o = {fn, destroy, ctx, stride, stride};
+    grn__observer o = {fn, restart, destroy, ctx, stride, stride};
     s->observers[s->n_observers++] = o;
     return GRN_OK;
 }

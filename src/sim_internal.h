@@ -119,9 +119,11 @@ typedef struct grn__edge {
     int dir;
 } grn__edge;
 
-/* A callback run after every `stride` steps (trace probes). */
+/* A callback run after every `stride` steps (trace probes), and one run
+ * when the state is set from outside (grn_sim_reset(), the setters). */
 typedef struct grn__observer {
     int (*fn)(void *ctx, const grn_sim *sim);
+    void (*restart)(void *ctx, const grn_sim *sim); /* NULL: nothing to do */
     void (*destroy)(void *ctx); /* called when the simulation is destroyed */
     void *ctx;
     size_t stride, countdown;
@@ -266,7 +268,8 @@ static inline void grn__planar_rest(const grn_sim *s, const grn__run *r, size_t 
 
 /* Attach / detach an observer. */
 int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
-                          void (*destroy)(void *), void *ctx, size_t stride);
+                          void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
+                          void *ctx, size_t stride);
 void grn__sim_remove_observer(grn_sim *sim, const void *ctx);
 
 /* Mark the simulation unstable, with a message naming the step and the first

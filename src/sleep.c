@@ -653,16 +653,24 @@ static grn__window *window_taking(grn__run *r, size_t k)
     return &r->win[at];
 }
 
+/* Wake the hubs of the sleeping pins of run r that overlap grains lo .. hi:
+ * a pinned grain is awake only with its hub (the hub's contacts act on it). */
+static void wake_pinned_hubs(grn_sim *s, const grn__run *r, size_t lo, size_t hi)
+{
+    for (size_t p = 0; p < r->n_pins; p++)
+        if (!r->pins[p].awake && r->pins[p].lo <= hi && r->pins[p].hi >= lo)
+            wake_hub(s, r->pins[p].hub);
+}
+
 /* Wake grain k of run r and let a window cover it (window_taking()): the
  * window becomes the hull of itself and k, and the grains in between
- * (asleep, at rest or in free flight) wake too. */
+ * (asleep, at rest or in free flight) wake too, with the hubs of any pins
+ * among them (a full run stretches its nearest window across them). */
 static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 {
-    const grn__pin *pin = pin_holding(r, k, 1);
-    if (pin && !pin->awake)
-        wake_hub(s, pin->hub);
     grn__window *w = window_taking(r, k);
     const size_t lo = w->lo < k ? w->lo : k, hi = w->hi > k ? w->hi : k;
+    wake_pinned_hubs(s, r, lo, hi);
     for (size_t j = lo; j <= hi; j++)
         wake_grain(s, r, j);
     w->lo = lo;
@@ -1022,9 +1030,13 @@ size_t grn__sleep_awake_count(const grn_sim *s)
     for (size_t r = 0; r < s->n_runs; r++) {
         const grn__run *run = &s->runs[r];
         size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
-        for (size_t k = 0; k < n_iv; k++)
-            n += run->stride *
-                 (iv[2 * k + 1] - iv[2 * k] + 1 - (run->shares_first && iv[2 * k] == 0));
+        for (size_t k = 0; k < n_iv; k++) {
+            /* an end grain an earlier run also writes is counted there */
+            const size_t lo = iv[2 * k], hi = iv[2 * k + 1];
+            const int first = run->shares_first && lo == 0;
+            const int last = run->shares_last && hi == run->count;
+            n += run->stride * (hi - lo + 1 - (size_t)first - (size_t)last);
+        }
     }
     return n;
 }

@@ -119,7 +119,7 @@ GRN_API int grn_force_find(const char *name, const grn_force_law_type **out);
  * @param nu       Poisson ratio, finite, -1 < nu < 0.5
  * @param diameter sphere diameter, m, finite and > 0
  * @param k        receives k in N/m^{3/2}
- * @return GRN_OK or GRN_EINVAL
+ * @return GRN_OK, GRN_EINVAL or GRN_EDOMAIN (k overflows or underflows to 0)
  */
 GRN_API int grn_force_hertz_k(double E, double nu, double diameter, double *k);
 

@@ -93,7 +93,8 @@ GRN_API int grn_probe_trace_clear(grn_probe *probe);
  * the contact closed (z > 0) or opened (z <= 0: barely touching counts as
  * open, it carries no force) it records an event at the time where z,
  * interpolated linearly between the two steps, crosses zero. The state at
- * creation is the starting point: no event for it.
+ * creation is the starting point, and so is a state set later through the
+ * API (grn_sim_reset(), grn_sim_set_displacement(), ...): no event for it.
  * @param contacts contact indices (grn_network_add_contact()), each once
  * @return GRN_OK, GRN_EINVAL (NULL, n = 0, a contact listed twice),
  *         GRN_ERANGE or GRN_ENOMEM

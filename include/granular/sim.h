@@ -130,7 +130,7 @@ GRN_API int grn_sim_reset(grn_sim *sim);
 /**
  * Set grain g's velocity (m/s). In the axial model a grain with an axis
  * accepts only velocities along it (relative tolerance 1e-12).
- * @return GRN_OK, GRN_EINVAL (NULL, non-finite, off-axis), GRN_ERANGE or
+ * @return GRN_OK, GRN_EINVAL (NULL, non-finite, off-axis, overflowing), GRN_ERANGE or
  *         GRN_ESTATE (the simulation is unstable: grn_sim_reset() first)
  */
 GRN_API int grn_sim_set_velocity(grn_sim *sim, size_t g, const double v[2]);

@@ -1,0 +1,260 @@
+/*
+ * Inputs at the edges of the representable range, and call orders, that
+ * were once mishandled: each case failed (wrong status, a non-finite
+ * result, a wrapped size, a wrong count or a spurious event) before its fix.
+ */
+#include "granular/granular.h"
+#include "test_util.h"
+
+#define HALF_SQRT2 0.70710678118654752440 /* a unit axis at 45 degrees */
+
+/* A simulation of net with sleeping grains (the defaults). */
+static grn_sim *sleeping_sim(const grn_network *net, grn_model model)
+{
+    return tu_sim(net, 1e-9, model);
+}
+
+/* A step so short that t + dt rounds to t or to the next double: the
+ * parabola through the last three speed samples has a zero time step, and
+ * the peak it reports must still be finite (its middle sample). */
+static void test_peak_of_steps_too_short_to_move_the_time(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch);
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    const double fractions[2] = {0.55, 0.65}; /* of one unit in the last place of t */
+    for (int k = 0; k < 2; k++) {
+        assert_ok(grn_sim_reset(sim));
+        assert_ok(grn_sim_set_dt(sim, 1e6));
+        assert_ok(grn_sim_step(sim, 1)); /* at rest: t = 1e6 s */
+        double t;
+        assert_ok(grn_sim_time(sim, &t));
+        assert_ok(grn_sim_set_dt(sim, fractions[k] * (nextafter(t, INFINITY) - t)));
+        const double v[2] = {1.0, 0.0};
+        assert_ok(grn_sim_set_velocity(sim, tu_chain_grain(net, ch, 1), v));
+        double tp = NAN, vp = NAN;
+        const int rc = grn_sim_advance_to_peak(sim, tu_chain_grain(net, ch, 2), t * (1.0 + 1e-9),
+                                               &tp, &vp);
+        assert_true(rc == GRN_OK || rc == GRN_ENOEVENT);
+        if (rc == GRN_OK)
+            assert_true(isfinite(tp) && isfinite(vp) && tp >= t && vp > 0.0);
+    }
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* T(beta) = T(1/beta) in (0, 1] for every finite beta > 0, also where
+ * (1 + beta)^2 overflows. */
+static void test_collision_transfer_of_huge_mass_ratios(void **state)
+{
+    (void)state;
+    const double betas[4] = {1e200, 1e308, DBL_MAX, 1e-300};
+    for (int k = 0; k < 4; k++) {
+        double t, t_inverse;
+        assert_ok(grn_quasiparticle_collision_transfer(betas[k], &t));
+        assert_ok(grn_quasiparticle_collision_transfer(1.0 / betas[k], &t_inverse));
+        assert_true(t > 0.0 && t <= 1.0);
+        assert_rel(t, t_inverse, 4.0 * DBL_EPSILON); /* one rounding of 1/beta, a few more */
+        assert_rel(t, 4.0 / (betas[k] > 1.0 ? betas[k] : 1.0 / betas[k]), 1e-12);
+    }
+}
+
+/* A workspace too large for a size_t is out of memory, not a wrapped, too
+ * small allocation. */
+static void test_integrator_workspace_too_large(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < grn_integrator_type_count(); i++) {
+        const grn_integrator_type *type;
+        assert_ok(grn_integrator_type_at(i, &type));
+        grn_integrator *it = (grn_integrator *)&it; /* not NULL: the call must clear it */
+        assert_status(grn_integrator_create(&it, type, SIZE_MAX / 8 + 1), GRN_ENOMEM);
+        assert_null(it);
+        assert_status(grn_integrator_create(&it, type, SIZE_MAX), GRN_ENOMEM);
+        assert_null(it);
+    }
+}
+
+/* k from E, nu, d that overflows (or underflows to 0) is refused. */
+static void test_hertz_constant_out_of_range(void **state)
+{
+    (void)state;
+    double k = TU_SENTINEL;
+    assert_status(grn_force_hertz_k(1e308, 0.3, 1e4, &k), GRN_EDOMAIN);
+    assert_status(grn_force_hertz_k(1e-300, 0.3, 1e-300, &k), GRN_EDOMAIN);
+    assert_true(k == TU_SENTINEL);
+    assert_ok(grn_force_hertz_k(193e9, 0.3, 5.0e-3, &k));
+    assert_rel(k, 5.0e9, 0.01); /* the paper's steel, force.h */
+}
+
+/* A velocity whose component along a grain's axis overflows is refused,
+ * and the state is unchanged. */
+static void test_velocity_overflowing_along_the_axis(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_ok(grn_network_create(&net));
+    const double x0[2] = {0.0, 0.0}, x1[2] = {HALF_SQRT2 * TU_DIAMETER, HALF_SQRT2 * TU_DIAMETER};
+    const double axis[2] = {HALF_SQRT2, HALF_SQRT2};
+    size_t a, b;
+    assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x0, axis, &a));
+    assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x1, axis, &b));
+    grn_force_law law;
+    assert_ok(grn_force_law_hertz(GRN_PAPER_HERTZ_K, &law));
+    assert_ok(grn_network_add_contact(net, a, b, &law, NULL));
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    const double huge[2] = {1.5e308, 1.5e308};
+    assert_status(grn_sim_set_velocity(sim, a, huge), GRN_EINVAL);
+    double v[2];
+    assert_ok(grn_sim_velocity(sim, a, v));
+    assert_true(v[0] == 0.0 && v[1] == 0.0);
+    assert_ok(grn_sim_step(sim, 10));
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* A contact between grains so far apart that the square of their distance
+ * overflows: a valid network, open, which steps, and whose gap probe sees a
+ * finite overlap (an infinite rest overlap made it fail the run). */
+static void test_contact_between_distant_grains(void **state)
+{
+    (void)state;
+    const grn_model models[2] = {GRN_MODEL_AXIAL, GRN_MODEL_PLANAR};
+    for (int m = 0; m < 2; m++) {
+        grn_network *net = NULL;
+        assert_ok(grn_network_create(&net));
+        const double x0[2] = {0.0, 0.0}, x1[2] = {2e154, 0.0};
+        size_t a, b;
+        assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x0, NULL, &a));
+        assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x1, NULL, &b));
+        grn_force_law law;
+        assert_ok(grn_force_law_hertz(GRN_PAPER_HERTZ_K, &law));
+        assert_ok(grn_network_add_contact(net, a, b, &law, NULL));
+        grn_sim *sim = sleeping_sim(net, models[m]);
+        const size_t contact = 0;
+        grn_probe *gaps = NULL;
+        assert_ok(grn_probe_gaps_create(&gaps, sim, 1, &contact));
+        const double v[2] = {1.0, 0.0};
+        assert_ok(grn_sim_set_velocity(sim, a, v));
+        assert_ok(grn_sim_step(sim, 100));
+        double ek, ep;
+        assert_ok(grn_probe_energy(sim, &ek, &ep));
+        assert_true(ep == 0.0);
+        assert_rel(ek, 0.5 * TU_MASS, 4.0 * DBL_EPSILON);
+        grn_probe_destroy(gaps);
+        grn_sim_destroy(sim);
+        grn_network_destroy(net);
+    }
+}
+
+/* A chain whose contacts were added last to first: the runs share their
+ * end grains the other way round, and the awake count must still count
+ * each dof once (it counted 4 of 3), and agree with dense stepping's. */
+static void test_awake_count_of_a_chain_added_backwards(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_ok(grn_network_create(&net));
+    enum { N = 12 };
+    size_t g[N];
+    for (size_t k = 0; k < N; k++) {
+        const double x[2] = {TU_DIAMETER * (double)k, 0.0}, axis[2] = {1.0, 0.0};
+        assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x, axis, &g[k]));
+    }
+    grn_force_law law;
+    assert_ok(grn_force_law_hertz(GRN_PAPER_HERTZ_K, &law));
+    for (size_t k = N - 1; k > 0; k--)
+        assert_ok(grn_network_add_contact(net, g[k - 1], g[k], &law, NULL));
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    size_t dofs, awake;
+    assert_ok(grn_sim_dof_count(sim, &dofs));
+    assert_int_equal(dofs, N);
+    for (size_t k = 0; k < N; k++) { /* every grain moving, every contact closed: all awake */
+        const double u[2] = {-1e-6 * (double)k, 0.0}, v[2] = {0.01 * (double)(k % 3), 0.0};
+        assert_ok(grn_sim_set_displacement(sim, g[k], u));
+        assert_ok(grn_sim_set_velocity(sim, g[k], v));
+    }
+    assert_ok(grn_sim_step(sim, 1));
+    assert_ok(grn_sim_awake_count(sim, &awake));
+    assert_int_equal(awake, N);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* A gap probe starts again from a state set through the API: a reset that
+ * opens a closed contact is no event (it reported one at t = 1e-9 s). */
+static void test_gap_probe_restarts_at_a_reset(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch);
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    const double pressed[2] = {1e-6, 0.0}; /* contact 0 closed by 1 um */
+    assert_ok(grn_sim_set_displacement(sim, tu_chain_grain(net, ch, 1), pressed));
+    const size_t contact = 0;
+    grn_probe *probe = NULL;
+    assert_ok(grn_probe_gaps_create(&probe, sim, 1, &contact));
+    assert_ok(grn_sim_reset(sim)); /* opens it: a new starting point */
+    assert_ok(grn_sim_step(sim, 10));
+    size_t n_events = 1;
+    assert_ok(grn_probe_gap_events(probe, &n_events, NULL, NULL, NULL));
+    assert_int_equal(n_events, 0);
+    assert_ok(grn_sim_set_displacement(sim, tu_chain_grain(net, ch, 1), pressed));
+    assert_ok(grn_sim_step(sim, 1)); /* closed by the setter, still closed: no event */
+    assert_ok(grn_probe_gap_events(probe, &n_events, NULL, NULL, NULL));
+    assert_int_equal(n_events, 0);
+    grn_probe_destroy(probe);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* A scene window of more steps than a 64-bit count holds is refused with
+ * GRN_EDOMAIN (the step count was converted with undefined behaviour). */
+static void test_scene_window_too_long_to_count(void **state)
+{
+    (void)state;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = tu_paper_y(60.0, &y);
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    o.model = GRN_SCENE_MODEL_AXIAL;
+    o.settle_tau = 1e30;
+    grn_scene_result r = GRN_SCENE_RESULT_INIT;
+    char message[256];
+    assert_status(grn_scene_measure(net, &y, &o, &r, message, sizeof message), GRN_EDOMAIN);
+    assert_non_null(strstr(message, "too many"));
+    grn_network_destroy(net);
+}
+
+/* A layout whose chain bounds wrap around a size_t is refused, not read
+ * out of bounds. */
+static void test_scene_layout_that_wraps_around(void **state)
+{
+    (void)state;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = tu_paper_y(60.0, &y);
+    grn_yjunction_layout bad = y;
+    bad.first[GRN_YJUNCTION_MC] = SIZE_MAX;
+    bad.n[GRN_YJUNCTION_MC] = 2;
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    grn_scene_result r = GRN_SCENE_RESULT_INIT;
+    assert_status(grn_scene_measure(net, &bad, &o, &r, NULL, 0), GRN_EINVAL);
+    grn_network_destroy(net);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_peak_of_steps_too_short_to_move_the_time),
+        cmocka_unit_test(test_collision_transfer_of_huge_mass_ratios),
+        cmocka_unit_test(test_integrator_workspace_too_large),
+        cmocka_unit_test(test_hertz_constant_out_of_range),
+        cmocka_unit_test(test_velocity_overflowing_along_the_axis),
+        cmocka_unit_test(test_contact_between_distant_grains),
+        cmocka_unit_test(test_awake_count_of_a_chain_added_backwards),
+        cmocka_unit_test(test_gap_probe_restarts_at_a_reset),
+        cmocka_unit_test(test_scene_window_too_long_to_count),
+        cmocka_unit_test(test_scene_layout_that_wraps_around),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
