@@ -77,10 +77,12 @@ int grn_integrator_create(grn_integrator **out, const grn_integrator_type *type,
         return rc;
     if (n == 0)
         return GRN_EINVAL;
+    const size_t bytes = type->workspace_size(n);
+    if (bytes == SIZE_MAX) /* does not fit (grn__workspace_bytes()) */
+        return GRN_ENOMEM;
     grn_integrator *it = calloc(1, sizeof *it);
     if (!it)
         return GRN_ENOMEM;
-    size_t bytes = type->workspace_size(n);
     if (bytes > 0) {
         it->ws = calloc(1, bytes);
         if (!it->ws) {

@@ -19,8 +19,9 @@ struct grn_integrator {
 };
 
 /* Bytes of a workspace of a header and `arrays` arrays of n doubles, or
- * SIZE_MAX when that does not fit in a size_t (the allocation then fails:
- * GRN_ENOMEM, rather than a wrapped, too small workspace). */
+ * SIZE_MAX when that does not fit in a size_t: the creators then return
+ * GRN_ENOMEM without allocating, rather than a wrapped, too small
+ * workspace. */
 static inline size_t grn__workspace_bytes(size_t header, size_t arrays, size_t n)
 {
     if (arrays != 0 && n > (SIZE_MAX - header) / arrays / sizeof(double))

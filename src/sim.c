@@ -301,7 +301,9 @@ static int copy_regions_and_chains(grn_sim *s, const grn_network *net)
 
 static int setup_integrator(grn_sim *s, double rtol, double atol)
 {
-    size_t bytes = s->itype->workspace_size(s->n_dof);
+    const size_t bytes = s->itype->workspace_size(s->n_dof);
+    if (bytes == SIZE_MAX) /* does not fit (grn__workspace_bytes()) */
+        return GRN_ENOMEM;
     s->ws = calloc(1, bytes ? bytes : 1);
     if (!s->ws)
         return GRN_ENOMEM;
