@@ -15,8 +15,8 @@ static int check_spec(grn_network *net, const grn_chain_spec *s, grn_force_law *
         return grn__fail(net->err, GRN_EINVAL, "chain grain mass and diameter must be finite and > 0");
     if (!grn__finite2(s->origin))
         return grn__fail(net->err, GRN_EINVAL, "chain origin must be finite");
-    double len = grn__finite2(s->axis) ? hypot(s->axis[0], s->axis[1]) : 0.0;
-    if (!(len > 0.0) || !isfinite(len))
+    double unit[2];
+    if (!grn__unit_vector(s->axis, unit))
         return grn__fail(net->err, GRN_EINVAL, "chain axis must be finite and non-zero");
     if (s->attach_to != GRN_NONE && s->attach_to >= net->n_grains)
         return grn__fail(net->err, GRN_ERANGE, "attach_to grain %zu: the network has %zu grains",
@@ -81,8 +81,8 @@ int grn_chain_add(grn_network *net, const grn_chain_spec *spec, size_t *chain)
     int rc = check_spec(net, spec, &law);
     if (rc != GRN_OK)
         return rc;
-    double len = hypot(spec->axis[0], spec->axis[1]);
-    double axis[2] = {spec->axis[0] / len, spec->axis[1] / len};
+    double axis[2];
+    grn__unit_vector(spec->axis, axis); /* check_spec() made sure it has one */
     const grn__network_mark mark = grn__network_mark_now(net);
     const size_t n_grains = mark.grains;
     rc = lay_grains(net, spec, &law, axis, n_grains);

@@ -34,7 +34,7 @@ static void eval_hertz(const double *p, size_t n, const double *z, double *force
     if (stiffness)
         for (size_t i = 0; i < n; i++) {
             double zp = z[i] > 0.0 ? z[i] : 0.0;
-            stiffness[i] = 1.5 * k * sqrt(zp);
+            stiffness[i] = zp > 0.0 ? 1.5 * k * sqrt(zp) : 0.0; /* (inf * 0 for huge k) */
         }
 }
 
@@ -51,7 +51,7 @@ static void eval_power(const double *p, size_t n, const double *z, double *force
         if (energy)
             energy[i] = k * zpow * zp * zp / (e + 1.0);
         if (stiffness)
-            stiffness[i] = zp > 0.0 ? e * k * zpow : 0.0;
+            stiffness[i] = zpow > 0.0 ? e * k * zpow : 0.0; /* zpow may underflow */
     }
 }
 

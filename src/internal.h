@@ -93,6 +93,28 @@ static inline int grn__finite2(const double v[2])
     return isfinite(v[0]) && isfinite(v[1]);
 }
 
+/** The unit vector along v in out; 0 (out untouched) when v has none (zero
+ * or not finite). A vector whose length is tiny or overflows is scaled by a
+ * power of two first (exact): hypot() of subnormal components rounds, and
+ * the quotients would not have unit length. */
+static inline int grn__unit_vector(const double v[2], double out[2])
+{
+    if (!grn__finite2(v))
+        return 0;
+    double x = v[0], y = v[1], len = hypot(x, y);
+    if (!(len > 0.0))
+        return 0;
+    if (len < 0x1p-500 || !isfinite(len)) {
+        const double scale = len < 0x1p-500 ? 0x1p600 : 0x1p-600;
+        x *= scale;
+        y *= scale;
+        len = hypot(x, y);
+    }
+    out[0] = x / len;
+    out[1] = y / len;
+    return 1;
+}
+
 /** Processor seconds used by the calling thread (cpuclock.c). */
 double grn__cpu_seconds(void);
 

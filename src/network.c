@@ -46,11 +46,8 @@ int grn_network_add_grain(grn_network *net, double mass, double radius,
         return grn__fail(net->err, GRN_EINVAL, "grain position must be two finite numbers");
     grn__grain g = {mass, radius, {position[0], position[1]}, {0.0, 0.0}, 0};
     if (axis) {
-        double len = grn__finite2(axis) ? hypot(axis[0], axis[1]) : 0.0;
-        if (!(len > 0.0) || !isfinite(len))
+        if (!grn__unit_vector(axis, g.axis))
             return grn__fail(net->err, GRN_EINVAL, "grain axis must be finite and non-zero");
-        g.axis[0] = axis[0] / len;
-        g.axis[1] = axis[1] / len;
         g.has_axis = 1;
     }
     if (grn__reserve((void **)&net->grains, &net->cap_grains, net->n_grains + 1,

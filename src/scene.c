@@ -463,6 +463,10 @@ static int run_protocol(run *x, grn_scene_result *r)
     if (rc != GRN_OK)
         return rc;
     r->z_wave = x->z_wave = wave_overlap(x);
+    if (!(x->z_wave > 0.0)) /* the linearisation error is relative to it */
+        return grn__fail(x->sim->err, GRN_EDOMAIN,
+                         "the incident wave has no overlap at t0 (a time step too long for the "
+                         "scene?)");
     x->lin_max = 0.0;
     sample_linearisation(x);
     double e_out_drift, err1;

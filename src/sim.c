@@ -899,7 +899,10 @@ static int step_once(grn_sim *s, double h)
         return grn__sim_fail_unstable(s, "the integrator step failed");
     if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE) {
         s->t = t;
-        s->dt = dt;
+        /* every grain asleep: no step was proposed, keep the last proposal
+         * (a landing step shortened by grn_sim_advance_to() would stick) */
+        if (!(s->sleeping && s->n_ranges == 0))
+            s->dt = dt;
         s->t_base = t;
         s->k_since_base = 0;
     } else if (h == s->dt) {
@@ -909,6 +912,8 @@ static int step_once(grn_sim *s, double h)
         s->t = s->t_base = t;
         s->k_since_base = 0;
     }
+    if (!isfinite(s->t))
+        return grn__sim_fail_unstable(s, "the time overflowed (a step too long for the run)");
     track_junctions(s, 0);
     if (s->sleeping && grn__sleep_after_step(s) != GRN_OK)
         return out_of_memory(s, "putting grains to sleep");
@@ -957,7 +962,14 @@ int grn_sim_advance_to(grn_sim *s, double t_end)
             s->k_since_base = 0;
             break;
         }
-        rc = step_once(s, left < s->dt * (1.0 + 1e-9) ? left : s->dt);
+        const int last = left < s->dt * (1.0 + 1e-9);
+        rc = step_once(s, last ? left : s->dt);
+        if (rc == GRN_OK && last && fabs(s->t - t_end) <= 4.0 * DBL_EPSILON * fabs(t_end)) {
+            /* the step of t_end - t covered it: t + (t_end - t) rounds to
+             * within an ulp of t_end, not always onto it */
+            s->t = s->t_base = t_end;
+            s->k_since_base = 0;
+        }
     }
     return finish_call(s, rc);
 }

@@ -290,7 +290,13 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
     size_t striker[GRN_YJUNCTION_CHAINS];
     for (size_t k = 0; k < roles.n_incident; k++) {
         grn_yjunction_chain c = roles.incident[k];
-        striker[k] = y->first[c] + y->n[c] - 1;
+        const size_t chain = y->chain[c];
+        if (chain >= sim->n_chains)
+            return grn__fail(sim->err, GRN_ERANGE,
+                             "the layout's %s is chain %zu: the network has %zu",
+                             grn_yjunction_chain_name(c), chain, sim->n_chains);
+        /* the grain grn_sim_strike_chain() sets */
+        striker[k] = sim->chain_first[chain] + sim->chain_n[chain] - 1;
         int rc = grn_sim_velocity(sim, striker[k], before[k]);
         if (rc != GRN_OK)
             return grn__fail(sim->err, rc, "the striker of %s, grain %zu, %s",
@@ -301,8 +307,11 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
     for (size_t k = 0; k < roles.n_incident; k++) {
         int rc = grn_sim_strike_chain(sim, y->chain[roles.incident[k]], vimp);
         if (rc != GRN_OK) {
+            char why[GRN_ERRMSG_SIZE]; /* the undo's setters clear the message */
+            memcpy(why, sim->err, sizeof why);
             while (k-- > 0)
                 grn_sim_set_velocity(sim, striker[k], before[k]);
+            memcpy(sim->err, why, sizeof why);
             return rc;
         }
     }

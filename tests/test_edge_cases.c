@@ -242,6 +242,182 @@ static void test_scene_layout_that_wraps_around(void **state)
     grn_network_destroy(net);
 }
 
+/* A law's stiffness is 0 for z <= 0 and finite where the force is, also
+ * for the largest valid constants (inf * 0 gave NaN). */
+static void test_stiffness_of_huge_constants(void **state)
+{
+    (void)state;
+    grn_force_law hertz, power;
+    assert_ok(grn_force_law_hertz(DBL_MAX, &hertz));
+    assert_ok(grn_force_law_power(1.0, DBL_MAX, &power));
+    const double z[3] = {-1e-6, 0.0, 5e-7};
+    double f[3], e[3], k[3];
+    assert_ok(grn_force_law_eval(&hertz, 3, z, f, e, k));
+    assert_true(k[0] == 0.0 && k[1] == 0.0 && f[0] == 0.0 && f[1] == 0.0);
+    assert_ok(grn_force_law_eval(&power, 3, z, f, e, k));
+    for (int i = 0; i < 3; i++) /* z^p underflows to 0 for z < 1 */
+        assert_true(f[i] == 0.0 && e[i] == 0.0 && k[i] == 0.0);
+}
+
+/* A time step so long that the time overflows fails the run (GRN_OK with
+ * t = inf before), with a fixed step and with dopri5's growing one on a
+ * chain at rest. */
+static void test_time_that_overflows(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch);
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    assert_ok(grn_sim_set_dt(sim, DBL_MAX));
+    assert_status(grn_sim_step(sim, 2), GRN_EUNSTABLE);
+    assert_non_null(strstr(grn_sim_last_error(sim), "time"));
+    grn_sim_destroy(sim);
+    grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+    o.integrator = grn_integrator_dopri5;
+    o.sleep = 0; /* every grain stepped: the error estimate is 0, the step grows */
+    assert_ok(grn_sim_create(&sim, net, &o));
+    const int rc = grn_sim_step(sim, 2048);
+    double t;
+    if (rc == GRN_OK) {
+        assert_ok(grn_sim_time(sim, &t));
+        assert_true(isfinite(t));
+    } else {
+        assert_int_equal(rc, GRN_EUNSTABLE);
+    }
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* An axis of subnormal components is normalised to unit length (hypot() of
+ * subnormals rounds: it became (1, 1)). */
+static void test_axis_of_subnormal_components(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_ok(grn_network_create(&net));
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 3;
+    spec.axis[0] = spec.axis[1] = 5e-324;
+    size_t ch;
+    assert_ok(grn_chain_add(net, &spec, &ch));
+    const double tiny[2] = {4.9e-324, -9.9e-324}, x[2] = {1.0, 1.0};
+    size_t g;
+    assert_ok(grn_network_add_grain(net, TU_MASS, 0.5 * TU_DIAMETER, x, tiny, &g));
+    for (size_t k = 0; k < 4; k++) {
+        double axis[2];
+        assert_ok(grn_network_grain(net, k < 3 ? tu_chain_grain(net, ch, k + 1) : g, NULL, NULL,
+                                    NULL, axis));
+        assert_rel(hypot(axis[0], axis[1]), 1.0, 2.0 * DBL_EPSILON);
+    }
+    grn_network_destroy(net);
+}
+
+/* grn_sim_advance_to() lands on t_end exactly, also when t + (t_end - t)
+ * rounds to a neighbour of t_end. */
+static void test_advance_lands_exactly(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch);
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    assert_ok(grn_sim_step(sim, 3));
+    assert_ok(grn_sim_set_dt(sim, 2e-7));
+    const double t_end = 1.2220984999999999e-07; /* 3e-9 + (t_end - 3e-9) != t_end */
+    assert_ok(grn_sim_advance_to(sim, t_end));
+    double t;
+    assert_ok(grn_sim_time(sim, &t));
+    assert_true(t == t_end);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* dopri5 with every grain asleep keeps its step: a landing step shortened
+ * by grn_sim_advance_to() stuck as the step (9e6 steps for 9e-9 s). */
+static void test_adaptive_step_while_every_grain_sleeps(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch);
+    grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+    o.integrator = grn_integrator_dopri5;
+    grn_sim *sim = NULL;
+    assert_ok(grn_sim_create(&sim, net, &o));
+    assert_ok(grn_sim_advance_to(sim, 1e-9 + 1e-15));
+    grn_integrator_stats before, after;
+    assert_ok(grn_sim_stats(sim, &before));
+    assert_ok(grn_sim_advance_to(sim, 1e-8));
+    assert_ok(grn_sim_stats(sim, &after));
+    assert_true(after.steps - before.steps <= 100); /* dt = 1e-9 s: about 9 steps */
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* A scene whose incident wave has no overlap at t0 (a step far too long
+ * for these 24 nm grains) is refused: the linearisation error, relative to
+ * that overlap, was reported as infinite with GRN_OK. */
+static void test_scene_without_an_incident_overlap(void **state)
+{
+    (void)state;
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.n_main = 23;
+    yo.n_branch = 17;
+    yo.diameter = 2.4261474609375001e-08;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = NULL;
+    assert_ok(grn_yjunction_build(&net, &yo, &y));
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    o.vimp = 0.5;
+    o.dt = 3.6912152994177435e-08;
+    o.timing_grain = 1;
+    o.lead_grains = 2;
+    o.settle_tau = 5;
+    o.drift_tau = 1;
+    o.auto_threshold = 5e-4;
+    o.sleep = 0;
+    grn_scene_result r = GRN_SCENE_RESULT_INIT;
+    const int rc = grn_scene_measure(net, &y, &o, &r, NULL, 0);
+    if (rc == GRN_OK) /* only if it found an overlap after all */
+        assert_true(isfinite(r.auto_axial_error) && isfinite(r.linearisation_error));
+    else
+        assert_int_equal(rc, GRN_EDOMAIN);
+    grn_network_destroy(net);
+}
+
+/* A strike that fails half way undoes the strikers it set and keeps the
+ * reason (the undo's setters cleared it). */
+static void test_failed_strike_keeps_its_message(void **state)
+{
+    (void)state;
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.n_main = yo.n_branch = 12;
+    grn_network *a = NULL, *b = NULL;
+    assert_ok(grn_network_create(&a));
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 4;
+    spec.origin[1] = 1.0;
+    assert_ok(grn_chain_add(a, &spec, NULL)); /* the Y's chains of a are 1, 2, 3 */
+    grn_yjunction_layout ya = GRN_YJUNCTION_LAYOUT_INIT, yb = GRN_YJUNCTION_LAYOUT_INIT;
+    assert_ok(grn_yjunction_add(a, &yo, &ya));
+    assert_ok(grn_yjunction_build(&b, &yo, &yb)); /* b's are 0, 1, 2 */
+    for (int k = 0; k < 4; k++) { /* as many grains as a: the strikers of ya exist in b */
+        const double x[2] = {0.1 * k, 1.0};
+        assert_ok(grn_network_add_grain(b, TU_MASS, 0.5 * TU_DIAMETER, x, NULL, NULL));
+    }
+    grn_sim *sim = sleeping_sim(b, GRN_MODEL_AXIAL);
+    assert_status(grn_yjunction_strike(sim, &ya, GRN_YJUNCTION_PLUS, 1.0), GRN_ERANGE);
+    assert_true(grn_sim_last_error(sim)[0] != '\0');
+    size_t n_grains;
+    assert_ok(grn_sim_grain_count(sim, &n_grains));
+    for (size_t g = 0; g < n_grains; g++) { /* nothing struck */
+        double v[2];
+        assert_ok(grn_sim_velocity(sim, g, v));
+        assert_true(v[0] == 0.0 && v[1] == 0.0);
+    }
+    grn_sim_destroy(sim);
+    grn_network_destroy(a);
+    grn_network_destroy(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -255,6 +431,13 @@ int main(void)
         cmocka_unit_test(test_gap_probe_restarts_at_a_reset),
         cmocka_unit_test(test_scene_window_too_long_to_count),
         cmocka_unit_test(test_scene_layout_that_wraps_around),
+        cmocka_unit_test(test_stiffness_of_huge_constants),
+        cmocka_unit_test(test_time_that_overflows),
+        cmocka_unit_test(test_axis_of_subnormal_components),
+        cmocka_unit_test(test_advance_lands_exactly),
+        cmocka_unit_test(test_adaptive_step_while_every_grain_sleeps),
+        cmocka_unit_test(test_scene_without_an_incident_overlap),
+        cmocka_unit_test(test_failed_strike_keeps_its_message),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

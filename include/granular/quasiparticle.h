@@ -139,7 +139,8 @@ GRN_API int grn_quasiparticle_gamma_t(double beta, double *gamma_t);
  * ((1 - beta) / (1 + beta))^2 for beta < 1 (evaluated in that form, free
  * of cancellation near beta = 1).
  * @param beta     mass factor, finite, > 0
- * @param gamma_r  receives gamma_R, in [0, 1)
+ * @param gamma_r  receives gamma_R, in [0, 1] (1 only by rounding, for beta below
+ *                 about 1e-16)
  * @return GRN_OK, GRN_EINVAL (NULL, NaN or infinite) or GRN_EDOMAIN (beta <= 0)
  */
 GRN_API int grn_quasiparticle_gamma_r(double beta, double *gamma_r);

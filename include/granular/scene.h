@@ -193,8 +193,9 @@ GRN_API int grn_scene_tau(const grn_yjunction_layout *layout, double vimp, doubl
  * vimp, dt, settle_tau, drift_tau or auto_threshold not finite and > 0
  * (GRN_EINVAL),
  * timing_grain and lead_grains not 1 <= timing_grain < lead_grains < N of
- * every incident chain (GRN_EDOMAIN); a window of 2^63 steps of dt or more
- * (GRN_EDOMAIN, when stepping reaches it).
+ * every incident chain (GRN_EDOMAIN); a window of 2^63 steps of dt or more,
+ * or an incident wave with no overlap at t0 (GRN_EDOMAIN, when the run gets
+ * there); a layout whose chains are not the network's (GRN_ERANGE).
  * @param message if not NULL, receives a description of a failure
  *                (message_size bytes, NUL-terminated; "" on success)
  * @return GRN_OK, a validation error, GRN_EUNSTABLE, GRN_ENOEVENT (no
