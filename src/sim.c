@@ -532,6 +532,19 @@ void grn__sim_grain_displacement(const grn_sim *s, size_t g, double u[2])
     }
 }
 
+/* Whether plane vector x leaves the unit axis (ax, ay) by more than
+ * AXIS_TOL of its length; in coordinates scaled by a power of two (exact)
+ * when its length overflows. */
+static int off_axis(const double x[2], double ax, double ay)
+{
+    double x0 = x[0], x1 = x[1];
+    if (!isfinite(hypot(x0, x1))) {
+        x0 *= 0x1p-600;
+        x1 *= 0x1p-600;
+    }
+    return fabs(x0 * ay - x1 * ax) > AXIS_TOL * hypot(x0, x1);
+}
+
 /* Write a plane vector into grain g's degrees of freedom of `dst`. */
 static int set_grain_vector(grn_sim *s, size_t g, const double x[2], double *dst,
                             const char *what)
@@ -549,8 +562,8 @@ static int set_grain_vector(grn_sim *s, size_t g, const double x[2], double *dst
         d[1] = x[1];
     } else {
         const double ax = s->axis[2 * g], ay = s->axis[2 * g + 1];
-        double along = x[0] * ax + x[1] * ay, off = x[0] * ay - x[1] * ax;
-        if (fabs(off) > AXIS_TOL * hypot(x[0], x[1]))
+        const double along = x[0] * ax + x[1] * ay;
+        if (off_axis(x, ax, ay))
             return grn__fail(s->err, GRN_EINVAL,
                              "%s of grain %zu is not along its axis (%g, %g) in the axial model",
                              what, g, ax, ay);

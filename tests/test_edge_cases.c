@@ -418,6 +418,26 @@ static void test_failed_strike_keeps_its_message(void **state)
     grn_network_destroy(b);
 }
 
+/* In the axial model an off-axis vector is refused also when its length
+ * overflows (the off-axis part was dropped silently). */
+static void test_off_axis_vector_whose_length_overflows(void **state)
+{
+    (void)state;
+    size_t ch;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, &ch); /* axis (1, 0) */
+    grn_sim *sim = sleeping_sim(net, GRN_MODEL_AXIAL);
+    const size_t g = tu_chain_grain(net, ch, 1);
+    const double big[2] = {1.5e308, 1.5e308}, along[2] = {1.5e308, 0.0};
+    assert_status(grn_sim_set_velocity(sim, g, big), GRN_EINVAL);
+    assert_status(grn_sim_set_displacement(sim, g, big), GRN_EINVAL);
+    assert_ok(grn_sim_set_velocity(sim, g, along)); /* huge, but along the axis */
+    double v[2];
+    assert_ok(grn_sim_velocity(sim, g, v));
+    assert_true(v[0] == 1.5e308 && v[1] == 0.0);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -438,6 +458,7 @@ int main(void)
         cmocka_unit_test(test_adaptive_step_while_every_grain_sleeps),
         cmocka_unit_test(test_scene_without_an_incident_overlap),
         cmocka_unit_test(test_failed_strike_keeps_its_message),
+        cmocka_unit_test(test_off_axis_vector_whose_length_overflows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
