@@ -201,10 +201,11 @@ static int chain_ok(grn_yjunction_chain c) { return (unsigned)c < GRN_YJUNCTION_
 
 int grn__yjunction_layout_ok(const grn_yjunction_layout *y)
 {
-    if (!y || y->struct_size != sizeof *y || !(y->diameter > 0.0) || !(y->junction_mass > 0.0))
+    if (!y || y->struct_size != sizeof *y || !grn__positive(y->diameter) ||
+        !grn__positive(y->junction_mass))
         return 0;
     for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
-        if (y->n[c] < 1 || !(y->mass[c] > 0.0))
+        if (y->n[c] < 1 || !grn__positive(y->mass[c]))
             return 0;
     return y->law.type != NULL;
 }

@@ -438,6 +438,28 @@ static void test_off_axis_vector_whose_length_overflows(void **state)
     grn_network_destroy(net);
 }
 
+/* A layout whose masses or diameter are not finite is refused (a striker
+ * of infinite mass gave GRN_OK with an infinite striker energy). */
+static void test_scene_layout_of_infinite_mass(void **state)
+{
+    (void)state;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = tu_paper_y(60.0, &y);
+    grn_scene_options o = GRN_SCENE_OPTIONS_INIT;
+    grn_scene_result r = GRN_SCENE_RESULT_INIT;
+    for (int k = 0; k < 3; k++) {
+        grn_yjunction_layout bad = y;
+        if (k == 0)
+            bad.mass[GRN_YJUNCTION_TBC] = INFINITY;
+        else if (k == 1)
+            bad.junction_mass = INFINITY;
+        else
+            bad.diameter = INFINITY;
+        assert_status(grn_scene_measure(net, &bad, &o, &r, NULL, 0), GRN_EINVAL);
+    }
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -459,6 +481,7 @@ int main(void)
         cmocka_unit_test(test_scene_without_an_incident_overlap),
         cmocka_unit_test(test_failed_strike_keeps_its_message),
         cmocka_unit_test(test_off_axis_vector_whose_length_overflows),
+        cmocka_unit_test(test_scene_layout_of_infinite_mass),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
