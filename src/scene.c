@@ -481,7 +481,7 @@ static int run_protocol(run *x, grn_scene_result *r)
         return rc;
     partition(x, &st, e_out_drift, r);
     r->energy_error = st.energy_error > err1 ? st.energy_error : err1;
-    r->linearisation_error = r->z_wave > 0.0 ? x->lin_max / r->z_wave : 0.0;
+    r->linearisation_error = x->lin_max / r->z_wave; /* z_wave > 0: checked at t0 */
     r->tau = x->tau;
     r->t0 = st.t0;
     grn_sim_time(x->sim, &r->t_end);
