@@ -97,12 +97,19 @@ static void windows_changed(grn_sim *s)
 /* First dof of grain k of run r. */
 static size_t run_dof(const grn__run *r, size_t k) { return r->d0 + r->stride * k; }
 
-/* Pin grain k of run r and its neighbours; called with k ascending. A
- * group that touches the last pinned interval joins it, and so does every
- * group beyond GRN_RUN_PINS intervals. */
-static void pin_grain(grn__run *r, size_t k)
+/* Pin grain k of run r and the `reach` grains on either side of it;
+ * called with k ascending. A group that touches the last pinned interval
+ * joins it, and so does every group beyond GRN_RUN_PINS intervals.
+ *
+ * A window edge looks `reach` contacts into its window (reach_may_close())
+ * and no further than its run's ends; a pin that wide keeps those contacts
+ * inside the run, so that a disturbance coming through the other contacts
+ * of grain k (another run, a junction) crosses them all before it reaches
+ * a sleeping grain (one contact for velocity Verlet, 8 for yoshida6). */
+static void pin_grain(grn__run *r, size_t k, size_t reach)
 {
-    const size_t lo = k > 0 ? k - 1 : 0, hi = k < r->count ? k + 1 : r->count;
+    const size_t lo = k > reach ? k - reach : 0;
+    const size_t hi = r->count - k > reach ? k + reach : r->count;
     grn__pin *last = r->n_pins > 0 ? &r->pins[r->n_pins - 1] : NULL;
     if (last && (lo <= last->hi + 1 || r->n_pins == GRN_RUN_PINS)) {
         last->hi = hi > last->hi ? hi : last->hi;
@@ -114,10 +121,11 @@ static void pin_grain(grn__run *r, size_t k)
 }
 
 /* Grains that other contacts act on (general contacts, another run) must
- * stay awake, and so must their neighbours in the run, so that every window
- * edge feels only the contacts of its run. A grain is marked by its first
- * dof. The pins of a run are the groups of such grains: an axial run joined
- * to junctions at both ends has two, and its grains in between sleep. */
+ * stay awake, and so must their `reach` neighbours in the run (pin_grain()),
+ * so that every window edge feels only the contacts of its run. A grain is
+ * marked by its first dof. The pins of a run are the groups of such grains:
+ * an axial run joined to junctions at both ends has two, and its grains in
+ * between sleep. */
 static int setup_pins(grn_sim *s)
 {
     unsigned char *cover = calloc(s->n_dof, 1), *touched = calloc(s->n_dof, 1);
@@ -141,7 +149,7 @@ static int setup_pins(grn_sim *s)
         grn__run *run = &s->runs[r];
         for (size_t k = 0; k <= run->count; k++)
             if (touched[run_dof(run, k)])
-                pin_grain(run, k);
+                pin_grain(run, k, s->reach);
     }
     free(cover);
     free(touched);

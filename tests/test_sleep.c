@@ -918,6 +918,74 @@ static void test_side_chains_pin_only_their_grains(void **state)
     grn_network_destroy(net);
 }
 
+/*
+ * A branch attached at grain 3 of a chain (60 degrees up), linear springs
+ * and steps of omega dt = 0.03 to 0.25, grain 1 set moving into the
+ * junction at t = 0: within one step of a composed or Runge-Kutta method
+ * the disturbance crosses the chain's contacts, the junction grain and the
+ * branch's first contacts (one contact per stage: grn_integrator_type::reach).
+ * A window edge of the branch looks no further than its run, so its pin
+ * must hold `reach` grains past the junction; with the junction's neighbours
+ * alone, forest_ruth, yoshida6 and dopri5 closed a contact with a sleeping
+ * branch grain (a late wake) and dopri5 differed from dense by 1e-7 m/s.
+ * Every sparse method, both models, against dense stepping: the linear
+ * contacts open and close at the junction, so fixed steps may differ by as
+ * much as a dense run whose moving grain starts one coordinate rounding
+ * away (check_y_scenes()); dopri5 must agree to round-off.
+ */
+static void test_disturbance_crosses_a_junction_within_a_step(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    grn_chain_spec chain = GRN_CHAIN_SPEC_INIT, branch = GRN_CHAIN_SPEC_INIT;
+    chain.n = 30;
+    assert_int_equal(grn_force_law_linear(2.5e7, &chain.law), GRN_OK);
+    branch.law = chain.law;
+    branch.n = 10;
+    branch.attach_to = 3;
+    branch.origin[0] = 3.0 * chain.diameter;
+    branch.axis[0] = 0.5;
+    branch.axis[1] = sqrt(0.75);
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    assert_int_equal(grn_chain_add(net, &chain, NULL), GRN_OK);
+    assert_int_equal(grn_chain_add(net, &branch, NULL), GRN_OK);
+    const grn_model models[] = {GRN_MODEL_AXIAL, GRN_MODEL_PLANAR};
+    const double steps[] = {1e-7, 8e-7}, t_end = 300e-6, kick[2] = {VIMP, 0.0};
+    const double nudge[2] = {DBL_EPSILON * (double)chain.n * chain.diameter, 0.0};
+    for (size_t i = 0; i < grn_integrator_type_count(); i++) {
+        const grn_integrator_type *type;
+        assert_int_equal(grn_integrator_type_at(i, &type), GRN_OK);
+        if (!(type->flags & GRN_INTEGRATOR_SPARSE))
+            continue;
+        for (size_t m = 0; m < 2; m++)
+            for (size_t h = 0; h < 2; h++) {
+                grn_sim *dense = make_model_sim(net, models[m], type, steps[h], 0);
+                grn_sim *sleepy = make_model_sim(net, models[m], type, steps[h], 1);
+                grn_sim *nudged = make_model_sim(net, models[m], type, steps[h], 0);
+                assert_int_equal(sleepy->runs[1].pins[0].hi, sleepy->reach);
+                assert_int_equal(grn_sim_set_velocity(dense, 1, kick), GRN_OK);
+                assert_int_equal(grn_sim_set_velocity(sleepy, 1, kick), GRN_OK);
+                assert_int_equal(grn_sim_set_velocity(nudged, 1, kick), GRN_OK);
+                assert_int_equal(grn_sim_set_displacement(nudged, 1, nudge), GRN_OK);
+                assert_int_equal(grn_sim_advance_to(dense, t_end), GRN_OK);
+                assert_int_equal(grn_sim_advance_to(sleepy, t_end), GRN_OK);
+                assert_int_equal(grn_sim_advance_to(nudged, t_end), GRN_OK);
+                double dv_nudge, du_nudge;
+                state_difference(dense, nudged, &dv_nudge, &du_nudge);
+                if (type->flags & GRN_INTEGRATOR_ADAPTIVE)
+                    dv_nudge = du_nudge = 0.0; /* a nudge changes its step sequence */
+                assert_same_state(dense, sleepy, t_end / steps[h], dv_nudge, du_nudge);
+                if (sleepy->late_wakes != 0)
+                    fail_msg("%s, model %d, dt %g: %llu late wakes", type->name, (int)models[m],
+                             steps[h], sleepy->late_wakes);
+                grn_sim_destroy(dense);
+                grn_sim_destroy(sleepy);
+                grn_sim_destroy(nudged);
+            }
+    }
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -937,6 +1005,7 @@ int main(void)
         cmocka_unit_test(test_still_grain_stays_put),
         cmocka_unit_test(test_chain_between_two_junctions_sleeps),
         cmocka_unit_test(test_side_chains_pin_only_their_grains),
+        cmocka_unit_test(test_disturbance_crosses_a_junction_within_a_step),
         cmocka_unit_test(test_hubs_wake_one_by_one),
         cmocka_unit_test(test_still_junction_sleeps),
         cmocka_unit_test(test_pressed_hub_stays_awake),
