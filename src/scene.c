@@ -169,11 +169,14 @@ static double linearisation_defect(const double s[2], const double du[2])
     return (b2 - a * st) / (D + L);
 }
 
+/* The scene's grains are checked against the simulation at the start
+ * (grn__yjunction_layout_ok()), so the state is read without the public
+ * getters' index checks; a non-finite state fails the stepping call. */
 static void relative_displacement(const grn_sim *sim, size_t i, size_t j, double du[2])
 {
-    double ui[2] = {0.0, 0.0}, uj[2] = {0.0, 0.0};
-    grn_sim_displacement(sim, i, ui);
-    grn_sim_displacement(sim, j, uj);
+    double ui[2], uj[2];
+    grn__sim_grain_displacement(sim, i, ui);
+    grn__sim_grain_displacement(sim, j, uj);
     du[0] = uj[0] - ui[0];
     du[1] = uj[1] - ui[1];
 }
@@ -242,10 +245,10 @@ static double approaching_energy(const run *x)
     double e = 0.0;
     for (size_t k = 0; k < x->n_cross; k++) {
         const cross_contact *cc = &x->cross[k];
-        double du[2], vi[2] = {0.0, 0.0}, vj[2] = {0.0, 0.0};
+        double du[2], vi[2], vj[2];
         relative_displacement(x->sim, cc->i, cc->j, du);
-        grn_sim_velocity(x->sim, cc->i, vi);
-        grn_sim_velocity(x->sim, cc->j, vj);
+        grn__sim_grain_velocity(x->sim, cc->i, vi);
+        grn__sim_grain_velocity(x->sim, cc->j, vj);
         const double r[2] = {cc->s[0] + du[0], cc->s[1] + du[1]};
         /* dz/dt = -d|r|/dt = -(r / |r|).(v_j - v_i) */
         const double closing = -(r[0] * (vj[0] - vi[0]) + r[1] * (vj[1] - vi[1]));
