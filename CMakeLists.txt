@@ -73,6 +73,9 @@ target_include_directories(granular_objects
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(granular_objects PRIVATE granular_flags)
 target_compile_definitions(granular_objects PRIVATE GRN_BUILDING_SHARED)
+if(MINGW)
+  target_compile_definitions(granular_objects PRIVATE __USE_MINGW_ANSI_STDIO=1) # %zu in messages
+endif()
 if(GRN_DISPATCH)
   target_compile_definitions(granular_objects PRIVATE GRN_DISPATCH) # vector clones, src/internal.h
 endif()
@@ -107,6 +110,9 @@ if(GRN_BUILD_SHARED)
 endif()
 if(GRN_BUILD_STATIC)
   grn_library_target(granular_static STATIC)
+  if(WIN32)
+    target_compile_definitions(granular_static INTERFACE GRN_STATIC) # no dllimport (export.h)
+  endif()
 endif()
 
 # granular::granular is the shared library when built, the static one otherwise.

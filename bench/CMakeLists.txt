@@ -1,7 +1,13 @@
-# Benchmark programs (never timed tests): every bench/*.c is one program.
+# Benchmark programs (never timed tests): every bench/*.c is one program
+# (bench_ab only where dlopen() exists).
+include(CheckIncludeFile)
+check_include_file(dlfcn.h GRN_HAVE_DLFCN_H)
 file(GLOB GRN_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
 foreach(src IN LISTS GRN_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "bench_ab" AND NOT GRN_HAVE_DLFCN_H)
+    continue()
+  endif()
   add_executable(${name} ${src})
   if(name STREQUAL "bench_ab")
     # loads the two builds it compares itself (dlopen): headers only

@@ -16,7 +16,9 @@
 
 /** Format a message into buf (GRN_ERRMSG_SIZE bytes) and return status. */
 int grn__fail(char *buf, int status, const char *fmt, ...)
-#if defined(__GNUC__) || defined(__clang__)
+#if defined(__MINGW32__)
+    __attribute__((format(gnu_printf, 3, 4))) /* C99 formats: __USE_MINGW_ANSI_STDIO */
+#elif defined(__GNUC__) || defined(__clang__)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;

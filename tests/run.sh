@@ -8,12 +8,14 @@
 # GRN_QUICK=1: runs the suite again built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (BUILD_DIR-asan), the test programs under
 # valgrind (tests/scripts/valgrind.sh says which), cppcheck and clang-tidy
-# (BUILD_DIR-lint) and the line coverage of src/ (BUILD_DIR-cov, at least 90%).
+# (BUILD_DIR-lint), the line coverage of src/ (BUILD_DIR-cov, at least 90%)
+# and a cross-build for Windows with MinGW-w64 (BUILD_DIR-win,
+# tests/scripts/check_windows.sh).
 #
 # Works from any directory. On Debian it first installs what the build and the
-# tests need and is missing (libcmocka-dev, pkg-config, and the compiler, CMake
-# and binutils on a bare machine), as root or through sudo. Exits non-zero on
-# any failure.
+# tests need and is missing (libcmocka-dev, pkg-config, the checking tools,
+# MinGW-w64, and the compiler, CMake and binutils on a bare machine), as root
+# or through sudo. Exits non-zero on any failure.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -25,7 +27,7 @@ missing=()
 for tool_package in cmake:cmake cc:build-essential make:build-essential \
                     readelf:binutils pkg-config:pkg-config valgrind:valgrind \
                     abidiff:abigail-tools cppcheck:cppcheck clang-tidy:clang-tidy \
-                    gcovr:gcovr; do
+                    gcovr:gcovr x86_64-w64-mingw32-gcc-posix:gcc-mingw-w64-x86-64; do
     command -v "${tool_package%%:*}" >/dev/null || missing+=("${tool_package#*:}")
 done
 [ -e /usr/include/cmocka.h ] || missing+=(libcmocka-dev)
@@ -65,4 +67,5 @@ if [ "${GRN_QUICK:-0}" != 1 ]; then
     tests/scripts/valgrind.sh "$build_dir"
     tests/scripts/static_analysis.sh . "$build_dir-lint"
     tests/scripts/coverage.sh . "$build_dir-cov" 90
+    tests/scripts/check_windows.sh . "$build_dir-win"
 fi
