@@ -24,6 +24,16 @@
  * derivatives are in error by O(h^6), which does not lower the order.
  *
  * A change of step size rescales r_k by (h_new/h_old)^k (Nordsieck 1962).
+ * A step shorter than h / SHIFT_BELOW that follows a step of h (the last
+ * step of grn_sim_advance_to(), cut to land on its end) is instead a shift
+ * of the polynomial by s = h_new/h, keeping the scale: rescaling down,
+ * correcting and rescaling back multiplies the corrector's rounding
+ * (eps h_new^2 a in r_5) by (h/h_new)^5, so a step of 1e-15 s between steps
+ * of 2e-9 s moved a grain's velocity by 1 %, and on a harmonic oscillator
+ * one step of h/20 every 16 already made the error 5 times that of fixed
+ * steps (tests/test_integrators.c). The shift is the predictor alone; its
+ * error is s^6 times a full predictor's (at s = 1/2 the oscillator's error
+ * tripled). A second short step in a row is a change of step size.
  * Not symplectic, not reversible.
  */
 #include <math.h>
@@ -33,6 +43,7 @@
 #include "integrator_internal.h"
 
 #define VALUES 6
+#define SHIFT_BELOW 8.0 /* steps below h / SHIFT_BELOW after a step of h shift (file comment) */
 
 static const double gear_g[VALUES] = {3.0 / 16.0, 251.0 / 360.0, 1.0,
                                       11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
@@ -41,6 +52,7 @@ typedef struct gear5_ws {
     double h;      /* step the Nordsieck vector is scaled with */
     double t0;     /* time of the state given to init */
     int started;   /* r_1..r_5 are set for step h */
+    int shifted;   /* the last step was a shift (gear5_shift()) */
     double data[]; /* G_ARRAYS arrays of n, see below */
 } gear5_ws;
 
@@ -61,6 +73,7 @@ static int gear5_init(void *ws, const grn_system *sys, grn_integrator_stats *sta
     gear5_ws *w = ws;
     const size_t n = sys->n;
     w->started = 0;
+    w->shifted = 0;
     w->t0 = t;
     memcpy(r_k(w, n, 0), q, n * sizeof(double));
     memcpy(r_k(w, n, 1), v, n * sizeof(double)); /* unscaled until started */
@@ -131,12 +144,42 @@ static void rescale(gear5_ws *w, size_t n, double h)
     w->h = h;
 }
 
+/* Move the expansion point of the Nordsieck polynomial by s h, keeping the
+ * scale h: r_j <- sum_{k >= j} C(k, j) s^(k-j) r_k, by Horner's scheme in
+ * s (repeated synthetic division: exact for a quintic q(t)). */
+static void gear5_shift(gear5_ws *w, const grn_system *sys, grn_integrator_stats *stats,
+                        double *t, double *q, double *v, double h_short)
+{
+    const size_t n = sys->n;
+    const double s = h_short / w->h, inv_h = 1.0 / w->h;
+    for (int j = 0; j < VALUES - 1; j++)
+        for (int k = VALUES - 2; k >= j; k--) {
+            double *lo = r_k(w, n, k);
+            const double *hi = r_k(w, n, k + 1);
+            for (size_t i = 0; i < n; i++)
+                lo[i] += s * hi[i];
+        }
+    const double *r0 = r_k(w, n, 0), *r1 = r_k(w, n, 1);
+    for (size_t i = 0; i < n; i++) {
+        q[i] = r0[i];
+        v[i] = r1[i] * inv_h;
+    }
+    *t += h_short;
+    stats->steps++;
+}
+
 static int gear5_step(void *ws, const grn_system *sys, grn_integrator_stats *stats,
                       double *t, double *q, double *v, double *dt)
 {
     gear5_ws *w = ws;
     const size_t n = sys->n;
     const double h = *dt;
+    const int shift = w->started && !w->shifted && h < w->h / SHIFT_BELOW;
+    w->shifted = shift;
+    if (shift) {
+        gear5_shift(w, sys, stats, t, q, v, h);
+        return GRN_OK;
+    }
     if (!w->started) {
         int rc = gear5_start(w, sys, stats, h);
         if (rc != GRN_OK)

@@ -422,6 +422,36 @@ static void test_variable_step(void **state)
 }
 
 /*
+ * Short steps: every 16 steps of h one step of h/20, or of 1e-9 h as
+ * grn_sim_advance_to() takes when its end lies a rounding past the step
+ * grid. They must not cost accuracy: the error must stay within twice that
+ * of fixed steps. (gear5 rescaled its Nordsieck vector down and back for
+ * them, multiplying the corrector's rounding by up to 1e45.)
+ */
+static void test_short_steps(void **state)
+{
+    const grn_integrator_type *type = state_type(state);
+    const grn_system sys = {2, harmonic, NULL, 0, NULL};
+    const double T = 8.0 * PI, h = T / 256.0, fractions[] = {0.05, 1e-9};
+    const double fixed = global_error(type, &sys, harmonic_exact, T, 256);
+    for (size_t k = 0; k < sizeof fractions / sizeof fractions[0]; k++) {
+        double q[2], v[2], qe[2], ve[2], t = 0.0;
+        harmonic_exact(0.0, q, v);
+        grn_integrator *it = start(type, &sys, t, q, v);
+        for (int block = 0; block < 16; block++) {
+            advance(it, &sys, &t, q, v, h, 16);
+            advance(it, &sys, &t, q, v, fractions[k] * h, 1);
+        }
+        grn_integrator_destroy(it);
+        harmonic_exact(t, qe, ve);
+        const double err = fmax(max_diff(2, q, qe), max_diff(2, v, ve));
+        print_message("%s: error %.3e with steps of %g h, %.3e with fixed steps\n", type->name,
+                      err, fractions[k], fixed);
+        assert_true(err <= 2.0 * fixed);
+    }
+}
+
+/*
  * Counters: a fixed-step method advances t by exactly the step it is given,
  * leaves *dt alone, counts each step, and costs the same number of force
  * evaluations in every step after the first.
@@ -811,6 +841,7 @@ int main(void)
             cmocka_unit_test_prestate(test_reversibility, type),
             cmocka_unit_test_prestate(test_hertz_collision, type),
             cmocka_unit_test_prestate(test_variable_step, type),
+            cmocka_unit_test_prestate(test_short_steps, type),
             cmocka_unit_test_prestate(test_counters, type),
             cmocka_unit_test_prestate(test_adaptive_rejects, type),
             cmocka_unit_test_prestate(test_adaptive_tolerance_met, type),
