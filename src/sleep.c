@@ -20,10 +20,11 @@
  * distance of the two centres does not shrink now; two points in free
  * flight whose distance does not shrink never come closer (its square is a
  * convex quadratic in time), so that contact stays open. Before every step,
- * a sleeping neighbour of the window is woken if the contact could close
- * within the step; the margin is three
- * times the distance the pair's speeds and the edge's acceleration can close
- * in a step; a contact found already closed with a sleeping grain is counted
+ * a sleeping neighbour of the window is woken if one of the `reach`
+ * contacts nearest it could close within the step; the margin is
+ * WAKE_SPEED_FACTOR times the distance the pair's speeds can close in a
+ * step plus WAKE_ACCEL_FACTOR times what the edge's acceleration can; a
+ * contact found already closed with a sleeping grain is counted
  * as a late wake (none are expected: the tests check it). Falling asleep is
  * looked at every SETTLE_EVERY steps: sleeping late costs only time.
  *
