@@ -27,6 +27,7 @@ option(GRN_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(GRN_DISPATCH "Also compile the hot vector loops for AVX2 and AVX-512, chosen when the library is loaded (x86-64, glibc)" ON)
 set(GRN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(GRN_COVERAGE "Instrument for line coverage (gcov)" OFF)
+option(GRN_FUZZ "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
 
 if(NOT GRN_BUILD_SHARED AND NOT GRN_BUILD_STATIC)
   message(FATAL_ERROR "Enable GRN_BUILD_SHARED or GRN_BUILD_STATIC")
@@ -186,4 +187,8 @@ if(GRN_BUILD_TESTS)
     message(WARNING "cmocka not found (Debian: apt-get install libcmocka-dev): "
                     "the library and examples build, the tests are skipped.")
   endif()
+endif()
+
+if(GRN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

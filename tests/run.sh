@@ -8,14 +8,16 @@
 # GRN_QUICK=1: runs the suite again built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (BUILD_DIR-asan), the test programs under
 # valgrind (tests/scripts/valgrind.sh says which), cppcheck and clang-tidy
-# (BUILD_DIR-lint), the line coverage of src/ (BUILD_DIR-cov, at least 90%)
-# and a cross-build for Windows with MinGW-w64 (BUILD_DIR-win,
-# tests/scripts/check_windows.sh).
+# (BUILD_DIR-lint), the line coverage of src/ (BUILD_DIR-cov, at least 90%),
+# a cross-build for Windows with MinGW-w64 (BUILD_DIR-win,
+# tests/scripts/check_windows.sh) and a replay of the fuzz targets' seeds
+# (BUILD_DIR-fuzz, tests/scripts/fuzz_seeds.sh).
 #
 # Works from any directory. On Debian it first installs what the build and the
 # tests need and is missing (libcmocka-dev, pkg-config, the checking tools,
-# MinGW-w64, and the compiler, CMake and binutils on a bare machine), as root
-# or through sudo. Exits non-zero on any failure.
+# MinGW-w64, Clang and its libFuzzer runtime, and the compiler, CMake and
+# binutils on a bare machine), as root or through sudo. Exits non-zero on any
+# failure.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -31,23 +33,33 @@ for tool_package in cmake:cmake cc:build-essential make:build-essential \
     command -v "${tool_package%%:*}" >/dev/null || missing+=("${tool_package#*:}")
 done
 [ -e /usr/include/cmocka.h ] || missing+=(libcmocka-dev)
+command -v clang >/dev/null || missing+=(clang)
 
-if [ ${#missing[@]} -gt 0 ]; then
-    if [ "$(id -u)" -eq 0 ]; then
-        as_root=()
-    elif command -v sudo >/dev/null; then
+# apt_install PACKAGE...: install with apt-get, as root or through sudo.
+apt_install()
+{
+    local as_root=()
+    if [ "$(id -u)" -ne 0 ]; then
+        command -v sudo >/dev/null || {
+            echo "run.sh: missing $*; run as root or install them" >&2
+            exit 1
+        }
         as_root=(sudo)
-    else
-        echo "run.sh: missing ${missing[*]}; run as root or install them" >&2
-        exit 1
     fi
     command -v apt-get >/dev/null || {
-        echo "run.sh: missing ${missing[*]} and no apt-get to install them" >&2
+        echo "run.sh: missing $* and no apt-get to install them" >&2
         exit 1
     }
-    echo "run.sh: installing ${missing[*]}"
+    echo "run.sh: installing $*"
     "${as_root[@]}" apt-get update
-    "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
+    "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y "$@"
+}
+
+[ ${#missing[@]} -eq 0 ] || apt_install "${missing[@]}"
+# libFuzzer's runtime comes in Clang's version-numbered runtime package
+if [ "$(uname -m)" = x86_64 ] &&
+   [ ! -e "$(clang -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; then
+    apt_install "libclang-rt-$(clang -dumpversion | cut -d. -f1)-dev"
 fi
 
 # ---- configure, build, test ------------------------------------------------------
@@ -68,4 +80,5 @@ if [ "${GRN_QUICK:-0}" != 1 ]; then
     tests/scripts/static_analysis.sh . "$build_dir-lint"
     tests/scripts/coverage.sh . "$build_dir-cov" 90
     tests/scripts/check_windows.sh . "$build_dir-win"
+    tests/scripts/fuzz_seeds.sh . "$build_dir-fuzz"
 fi

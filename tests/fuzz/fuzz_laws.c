@@ -1,0 +1,58 @@
+/* Force laws built from fuzzer input (fuzz_laws.h). */
+#include "fuzz_laws.h"
+
+#include <string.h>
+
+static const grn_force_law_type unknown_abi_type = {99u, "bad", 1, NULL, NULL};
+
+int fuzz_any_law(fuzz_input *in, grn_force_law *law)
+{
+    uint8_t kind = fuzz_byte(in) % 8;
+    double k = fuzz_near(in, GRN_PAPER_HERTZ_K);
+    memset(law, 0, sizeof *law);
+    switch (kind) {
+    case 0:
+    case 1:
+        return grn_force_law_hertz(k, law);
+    case 2:
+        return grn_force_law_power(k, fuzz_near(in, 1.5), law);
+    case 3:
+        return grn_force_law_linear(fuzz_near(in, 1e7), law);
+    case 4:
+        law->type = NULL;
+        law->params[0] = k;
+        return GRN_OK;
+    case 5:
+        law->type = &unknown_abi_type;
+        return GRN_OK;
+    case 6:
+        law->type = grn_force_power;
+        law->params[0] = k;
+        law->params[1] = fuzz_double(in, 1.5);
+        return GRN_OK;
+    default:
+        law->type = grn_force_hertz;
+        law->params[0] = fuzz_double(in, GRN_PAPER_HERTZ_K);
+        return GRN_OK;
+    }
+}
+
+/* typical * [0.5, 2.5) */
+static double sane_scale(fuzz_input *in, double typical)
+{
+    return typical * (0.5 + (double)fuzz_byte(in) / 128.0);
+}
+
+void fuzz_sane_law(fuzz_input *in, grn_force_law *law)
+{
+    uint8_t kind = fuzz_byte(in) % 8;
+    if (kind < 5) {
+        grn_force_law_hertz(sane_scale(in, GRN_PAPER_HERTZ_K), law);
+    } else if (kind < 7) {
+        double k = sane_scale(in, GRN_PAPER_HERTZ_K);
+        double p = 1.0 + (double)(fuzz_byte(in) % 8) / 4.0;
+        grn_force_law_power(k, p, law);
+    } else {
+        grn_force_law_linear(sane_scale(in, 1e7), law);
+    }
+}
