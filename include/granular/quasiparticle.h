@@ -76,7 +76,9 @@ typedef struct grn_quasiparticle_result {
     double ratio;
     /**
      * eta = (gamma_t_minus - gamma_t_plus) / (gamma_t_minus + gamma_t_plus),
-     * in (-1, 1); 0 for a symmetric junction (beta = 1). The paper does not
+     * in (-1, 1) (in floating point [-1, 1]: +-1 by rounding when one
+     * transmission is below 1e-16 of the other); 0 for a symmetric
+     * junction (beta = 1). The paper does not
      * define its "rectification efficiency"; this and ratio are the
      * library's measures (docs/theory.md, "Rectification measures").
      */
