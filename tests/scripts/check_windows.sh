@@ -17,6 +17,8 @@ source_dir=$(canonical "$1") build_dir=$2
 toolchain=$source_dir/cmake/mingw-w64-x86_64.cmake
 need x86_64-w64-mingw32-gcc-posix cmake
 rm -rf -- "$build_dir"
+mkdir -p -- "$build_dir"
+build_dir=$(canonical "$build_dir") # the consumer's CMAKE_PREFIX_PATH must be absolute
 cmake -S "$source_dir" -B "$build_dir/lib" "-DCMAKE_TOOLCHAIN_FILE=$toolchain" \
     -DCMAKE_BUILD_TYPE=Release -DGRN_WERROR=ON -DGRN_BUILD_TESTS=OFF
 cmake --build "$build_dir/lib" --parallel "$(nproc)"
@@ -29,9 +31,16 @@ cmake --build "$build_dir/consumer"
 for exe in granular_consumer.exe granular_consumer_static.exe; do
     [ -f "$build_dir/consumer/$exe" ] || die "$exe was not built"
 done
-x86_64-w64-mingw32-objdump -p "$build_dir/consumer/granular_consumer.exe" | grep -q 'DLL Name: libgranular.dll' ||
+# the DLLs an executable imports, read whole (grep -q in a pipe would cut it)
+imports()
+{
+    x86_64-w64-mingw32-objdump -p "$build_dir/consumer/$1" | sed -n 's/^[[:space:]]*DLL Name: //p'
+}
+shared_imports=$(imports granular_consumer.exe)
+static_imports=$(imports granular_consumer_static.exe)
+grep -qx libgranular.dll <<<"$shared_imports" ||
     die "granular_consumer.exe does not import libgranular.dll"
-if x86_64-w64-mingw32-objdump -p "$build_dir/consumer/granular_consumer_static.exe" | grep -q 'DLL Name: libgranular'; then
+if grep -q '^libgranular' <<<"$static_imports"; then
     die "granular_consumer_static.exe imports libgranular although it was linked with the static library"
 fi
 echo "check_windows.sh: the library, examples and consumers cross-build for Windows"
