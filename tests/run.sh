@@ -9,13 +9,13 @@
 # UndefinedBehaviorSanitizer (BUILD_DIR-asan), the test programs under
 # valgrind (tests/scripts/valgrind.sh says which), cppcheck and clang-tidy
 # (BUILD_DIR-lint), the line coverage of src/ (BUILD_DIR-cov, at least 90%),
-# a cross-build for Windows with MinGW-w64 (BUILD_DIR-win,
+# a cross-build for Windows with MinGW-w64 run under Wine (BUILD_DIR-win,
 # tests/scripts/check_windows.sh) and a replay of the fuzz targets' seeds
 # (BUILD_DIR-fuzz, tests/scripts/fuzz_seeds.sh).
 #
 # Works from any directory. On Debian it first installs what the build and the
 # tests need and is missing (libcmocka-dev, pkg-config, the checking tools,
-# MinGW-w64, Clang and its libFuzzer runtime, and the compiler, CMake and
+# MinGW-w64, Wine, Clang and its libFuzzer runtime, and the compiler, CMake and
 # binutils on a bare machine), as root or through sudo. Exits non-zero on any
 # failure.
 set -euo pipefail
@@ -35,7 +35,8 @@ done
 [ -e /usr/include/cmocka.h ] || missing+=(libcmocka-dev)
 command -v clang >/dev/null || missing+=(clang)
 
-# apt_install PACKAGE...: install with apt-get, as root or through sudo.
+# apt_install [APT_OPTION...] PACKAGE...: install with apt-get, as root or
+# through sudo.
 apt_install()
 {
     local as_root=()
@@ -56,6 +57,9 @@ apt_install()
 }
 
 [ ${#missing[@]} -eq 0 ] || apt_install "${missing[@]}"
+# Wine runs the Windows build (tests/scripts/check_windows.sh); its 64-bit
+# core alone, without the recommended extras
+[ -x /usr/lib/wine/wine64 ] || apt_install --no-install-recommends wine64
 # libFuzzer's runtime comes in Clang's version-numbered runtime package
 if [ "$(uname -m)" = x86_64 ] &&
    [ ! -e "$(clang -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; then
@@ -79,6 +83,6 @@ if [ "${GRN_QUICK:-0}" != 1 ]; then
     tests/scripts/valgrind.sh "$build_dir"
     tests/scripts/static_analysis.sh . "$build_dir-lint"
     tests/scripts/coverage.sh . "$build_dir-cov" 90
-    tests/scripts/check_windows.sh . "$build_dir-win"
+    tests/scripts/check_windows.sh . "$build_dir-win" "$build_dir"
     tests/scripts/fuzz_seeds.sh . "$build_dir-fuzz"
 fi
