@@ -306,7 +306,9 @@ static GRN_ALWAYS_INLINE int may_close(const grn_sim *s, const grn__run *r, size
                                         double factor)
 {
     const double reach = run_overlap(s, r, k) + factor * wake_margin(s, r, k, h);
-    return reach > r->z_open && reach > open_overlap(s, r, k); /* the cheap test first */
+    /* NaN (a step so long that h^2 overflows, times a zero acceleration)
+     * counts as closing */
+    return !(reach <= r->z_open) && !(reach <= open_overlap(s, r, k)); /* the cheap test first */
 }
 
 /* Whether any of the `reach` contacts from contact k0 in direction dir may
@@ -736,7 +738,7 @@ static GRN_ALWAYS_INLINE int axial_edge_may_close(const grn_sim *s, const grn__r
     const double margin = WAKE_SPEED_FACTOR * h * (fabs(s->v[d]) + fabs(s->v[d + 1])) +
                           WAKE_ACCEL_FACTOR * h * h * a_woke;
     const double reach = z + margin;
-    return reach > r->z_open && reach > open_overlap(s, r, e->k0);
+    return !(reach <= r->z_open) && !(reach <= open_overlap(s, r, e->k0)); /* NaN: closing */
 }
 
 /* Wake one sleeping neighbour of an awake interval that a step of h may

@@ -3,6 +3,8 @@
  * were once mishandled: each case failed (wrong status, a non-finite
  * result, a wrapped size, a wrong count or a spurious event) before its fix.
  */
+#include <float.h>
+
 #include "granular/granular.h"
 #include "test_util.h"
 
@@ -460,6 +462,36 @@ static void test_scene_layout_of_infinite_mass(void **state)
     grn_network_destroy(net);
 }
 
+/* A step so long that h^2 overflows: the wake margin of a grain at rest,
+ * 4 h |v| + 2 h^2 |a| with v = a = 0, is inf * 0 = NaN, and a NaN margin
+ * said "cannot close", so the grains of a pressed contact fell asleep when
+ * the state was set (the simulation's energy then left out that contact:
+ * the probe saw an energy error of 0.98). A NaN margin now counts as
+ * closing: every grain stays awake and the energy is the probe's. */
+static void test_wake_margin_that_overflows(void **state)
+{
+    (void)state;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
+    const grn_model models[2] = {GRN_MODEL_AXIAL, GRN_MODEL_PLANAR};
+    for (int m = 0; m < 2; m++) {
+        grn_sim *sim = sleeping_sim(net, models[m]);
+        assert_ok(grn_sim_set_dt(sim, DBL_MAX));
+        const double pressed[2] = {1e-6, 0.0}, v[2] = {0.5, 0.0};
+        assert_ok(grn_sim_set_displacement(sim, 10, pressed));
+        assert_ok(grn_sim_set_velocity(sim, 0, v));
+        assert_ok(grn_sim_step(sim, 0)); /* sets up: the grains that may sleep do */
+        size_t awake, all;
+        assert_ok(grn_sim_awake_count(sim, &awake));
+        assert_ok(grn_sim_dof_count(sim, &all));
+        assert_int_equal(awake, all);
+        double error;
+        assert_ok(grn_probe_energy_error(sim, &error));
+        assert_true(error <= 1e-12);
+        grn_sim_destroy(sim);
+    }
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -482,6 +514,7 @@ int main(void)
         cmocka_unit_test(test_failed_strike_keeps_its_message),
         cmocka_unit_test(test_off_axis_vector_whose_length_overflows),
         cmocka_unit_test(test_scene_layout_of_infinite_mass),
+        cmocka_unit_test(test_wake_margin_that_overflows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
