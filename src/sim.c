@@ -884,16 +884,28 @@ static int notify_observers(grn_sim *s)
 /* One integrator step of size h (the last step of advance_to may be short). */
 /* The integrator's step, over the awake dofs only when grains sleep (and
  * none at all when every grain sleeps: time alone advances). */
+/* One step of the integrator over the awake ranges. With every grain
+ * asleep a fixed-step method has nothing to do; an adaptive one still
+ * steps, over one empty range, so that it proposes the next step as it
+ * does when its error is zero, as dense stepping of grains in free flight
+ * would (the step grows; kept as it was, a quiet stretch of 1e123 s took
+ * steps of 1e-3 s). */
 static int integrate(grn_sim *s, double *t, double *dt)
 {
+    static const size_t no_dofs[2] = {0, 0};
     grn_system sys = sim_system(s);
     if (s->sleeping) {
         grn__sleep_wake_before_step(s, *dt);
         if (grn__sleep_ranges(s, &sys.n_ranges, &sys.ranges) != GRN_OK)
             return GRN_ENOMEM;
         if (sys.n_ranges == 0) {
-            *t += *dt;
-            return GRN_OK;
+            if (!(s->itype->flags & GRN_INTEGRATOR_ADAPTIVE)) {
+                *t += *dt;
+                s->stats.steps++;
+                return GRN_OK;
+            }
+            sys.n_ranges = 1;
+            sys.ranges = no_dofs;
         }
     }
     return s->itype->step(s->ws, &sys, &s->stats, t, s->q, s->v, dt);
@@ -906,16 +918,11 @@ static int step_once(grn_sim *s, double h)
     s->steps++;
     if (rc == GRN_ENOMEM)
         return out_of_memory(s, "for the awake ranges");
-    if (rc == GRN_OK && s->sleeping && s->n_ranges == 0)
-        s->stats.steps++; /* every grain asleep: nothing to integrate */
     if (rc != GRN_OK)
         return grn__sim_fail_unstable(s, "the integrator step failed");
     if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE) {
         s->t = t;
-        /* every grain asleep: no step was proposed, keep the last proposal
-         * (a landing step shortened by grn_sim_advance_to() would stick) */
-        if (!(s->sleeping && s->n_ranges == 0))
-            s->dt = dt;
+        s->dt = dt;
         s->t_base = t;
         s->k_since_base = 0;
     } else if (h == s->dt) {

@@ -354,6 +354,32 @@ static void test_adaptive_step_while_every_grain_sleeps(void **state)
     grn_network_destroy(net);
 }
 
+/* With every grain asleep, dopri5 still proposes its steps as with zero
+ * error, as dense stepping of grains at rest does: the times and steps of
+ * sleeping and dense runs agree. The step was kept as it was, so a scene
+ * whose grains slept for 1e123 s (a law constant near 1e-240) took steps
+ * of 1e-3 s, for ever. */
+static void test_adaptive_step_grows_while_every_grain_sleeps(void **state)
+{
+    (void)state;
+    grn_network *net = tu_paper_chain(GRN_PAPER_HERTZ_K, NULL);
+    double t[2], dt[2];
+    for (int sleep = 0; sleep < 2; sleep++) {
+        grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+        o.integrator = grn_integrator_dopri5;
+        o.sleep = sleep;
+        grn_sim *sim = NULL;
+        assert_ok(grn_sim_create(&sim, net, &o));
+        assert_ok(grn_sim_step(sim, 100)); /* at rest: the step grows 5 times a step */
+        assert_ok(grn_sim_time(sim, &t[sleep]));
+        assert_ok(grn_sim_dt(sim, &dt[sleep]));
+        grn_sim_destroy(sim);
+    }
+    assert_true(t[1] == t[0] && dt[1] == dt[0]);
+    assert_true(t[0] > 1e50);
+    grn_network_destroy(net);
+}
+
 /* A scene whose incident wave has no overlap at t0 (a step far too long
  * for these 24 nm grains) is refused: the linearisation error, relative to
  * that overlap, was reported as infinite with GRN_OK. */
@@ -510,6 +536,7 @@ int main(void)
         cmocka_unit_test(test_axis_of_subnormal_components),
         cmocka_unit_test(test_advance_lands_exactly),
         cmocka_unit_test(test_adaptive_step_while_every_grain_sleeps),
+        cmocka_unit_test(test_adaptive_step_grows_while_every_grain_sleeps),
         cmocka_unit_test(test_scene_without_an_incident_overlap),
         cmocka_unit_test(test_failed_strike_keeps_its_message),
         cmocka_unit_test(test_off_axis_vector_whose_length_overflows),

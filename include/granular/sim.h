@@ -154,9 +154,9 @@ GRN_API int grn_sim_strike_chain(grn_sim *sim, size_t chain, double vimp);
 
 /**
  * Take n steps of dt. An adaptive integrator takes n steps of the sizes its
- * error control chooses (unbounded where its error is zero, such as a chain
- * at rest; kept as they are while every grain sleeps): prefer
- * grn_sim_advance_to() with it.
+ * error control chooses (growing without bound where its error is zero,
+ * such as a chain at rest, asleep or not): prefer grn_sim_advance_to() with
+ * it.
  * @return GRN_OK, GRN_EUNSTABLE, GRN_ENOMEM (a probe could not grow) or
  *         GRN_EINVAL
  */
