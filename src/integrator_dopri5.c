@@ -33,7 +33,7 @@
 #define STAGES 7
 #define SAFETY 0.9
 #define FAC_MIN 0.2
-#define FAC_MAX 5.0
+#define FAC_MAX GRN__DOPRI5_FAC_MAX
 
 static const double dp_c[STAGES] = {0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0};
 

@@ -38,6 +38,19 @@ static inline unsigned grn__integrator_reach(const grn_integrator_type *type)
                : 0u;
 }
 
+/* dopri5's largest step growth, taken when its error is zero */
+#define GRN__DOPRI5_FAC_MAX 5.0
+
+/* The growth of an adaptive type's step over a step with zero error, for
+ * the steps a simulation takes with every grain asleep (nothing to
+ * integrate; sim.c): dopri5's, so that sleeping and dense stepping take
+ * the same steps, and 2 for other types, whose rule the library does not
+ * know. */
+static inline double grn__integrator_idle_growth(const grn_integrator_type *type)
+{
+    return type == grn_integrator_dopri5 ? GRN__DOPRI5_FAC_MAX : 2.0;
+}
+
 /* Number of index ranges a step visits (see grn_system::ranges). */
 static inline size_t grn__range_count(const grn_system *sys)
 {

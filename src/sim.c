@@ -885,27 +885,25 @@ static int notify_observers(grn_sim *s)
 /* The integrator's step, over the awake dofs only when grains sleep (and
  * none at all when every grain sleeps: time alone advances). */
 /* One step of the integrator over the awake ranges. With every grain
- * asleep a fixed-step method has nothing to do; an adaptive one still
- * steps, over one empty range, so that it proposes the next step as it
- * does when its error is zero, as dense stepping of grains in free flight
- * would (the step grows; kept as it was, a quiet stretch of 1e123 s took
- * steps of 1e-3 s). */
+ * asleep there is nothing to integrate; an adaptive method's step then
+ * grows as over a step with zero error, as in dense stepping of grains in
+ * free flight (kept as it was, a quiet stretch of 1e123 s took steps of
+ * 1e-3 s). */
 static int integrate(grn_sim *s, double *t, double *dt)
 {
-    static const size_t no_dofs[2] = {0, 0};
     grn_system sys = sim_system(s);
     if (s->sleeping) {
         grn__sleep_wake_before_step(s, *dt);
         if (grn__sleep_ranges(s, &sys.n_ranges, &sys.ranges) != GRN_OK)
             return GRN_ENOMEM;
         if (sys.n_ranges == 0) {
-            if (!(s->itype->flags & GRN_INTEGRATOR_ADAPTIVE)) {
-                *t += *dt;
-                s->stats.steps++;
-                return GRN_OK;
+            *t += *dt;
+            s->stats.steps++;
+            if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE) {
+                const double next = *dt * grn__integrator_idle_growth(s->itype);
+                *dt = isfinite(next) ? next : *dt; /* as dopri5 keeps its step */
             }
-            sys.n_ranges = 1;
-            sys.ranges = no_dofs;
+            return GRN_OK;
         }
     }
     return s->itype->step(s->ws, &sys, &s->stats, t, s->q, s->v, dt);
