@@ -881,14 +881,11 @@ static int notify_observers(grn_sim *s)
     return GRN_OK;
 }
 
-/* One integrator step of size h (the last step of advance_to may be short). */
-/* The integrator's step, over the awake dofs only when grains sleep (and
- * none at all when every grain sleeps: time alone advances). */
-/* One step of the integrator over the awake ranges. With every grain
- * asleep there is nothing to integrate; an adaptive method's step then
- * grows as over a step with zero error, as in dense stepping of grains in
- * free flight (kept as it was, a quiet stretch of 1e123 s took steps of
- * 1e-3 s). */
+/* One step of the integrator over the awake ranges (the last step of
+ * grn_sim_advance_to() may be short). With every grain asleep there is
+ * nothing to integrate; an adaptive method's step then grows as over a
+ * step with zero error, as in dense stepping of grains in free flight
+ * (kept as it was, a quiet stretch of 1e123 s took steps of 1e-3 s). */
 static int integrate(grn_sim *s, double *t, double *dt)
 {
     grn_system sys = sim_system(s);
