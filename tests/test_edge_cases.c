@@ -333,8 +333,8 @@ static void test_advance_lands_exactly(void **state)
     grn_network_destroy(net);
 }
 
-/* dopri5 with every grain asleep keeps its step: a landing step shortened
- * by grn_sim_advance_to() stuck as the step (9e6 steps for 9e-9 s). */
+/* dopri5 with every grain asleep: a landing step shortened by
+ * grn_sim_advance_to() once stuck as the step (9e6 steps for 9e-9 s). */
 static void test_adaptive_step_while_every_grain_sleeps(void **state)
 {
     (void)state;
