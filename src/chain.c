@@ -4,7 +4,9 @@
 
 #include "network_internal.h"
 
-static int check_spec(grn_network *net, const grn_chain_spec *s, grn_force_law *law)
+/* Validate s; on success *law is the chain's law and axis its unit axis. */
+static int check_spec(grn_network *net, const grn_chain_spec *s, grn_force_law *law,
+                      double axis[2])
 {
     if (s->struct_size != sizeof(grn_chain_spec))
         return grn__fail(net->err, GRN_EVERSION, "grn_chain_spec size %zu, expected %zu",
@@ -15,8 +17,7 @@ static int check_spec(grn_network *net, const grn_chain_spec *s, grn_force_law *
         return grn__fail(net->err, GRN_EINVAL, "chain grain mass and diameter must be finite and > 0");
     if (!grn__finite2(s->origin))
         return grn__fail(net->err, GRN_EINVAL, "chain origin must be finite");
-    double unit[2];
-    if (!grn__unit_vector(s->axis, unit))
+    if (!grn__unit_vector(s->axis, axis))
         return grn__fail(net->err, GRN_EINVAL, "chain axis must be finite and non-zero");
     if (s->attach_to != GRN_NONE && s->attach_to >= net->n_grains)
         return grn__fail(net->err, GRN_ERANGE, "attach_to grain %zu: the network has %zu grains",
@@ -78,11 +79,10 @@ int grn_chain_add(grn_network *net, const grn_chain_spec *spec, size_t *chain)
     if (!spec)
         return grn__fail(net->err, GRN_EINVAL, "NULL chain spec");
     grn_force_law law;
-    int rc = check_spec(net, spec, &law);
+    double axis[2];
+    int rc = check_spec(net, spec, &law, axis);
     if (rc != GRN_OK)
         return rc;
-    double axis[2];
-    grn__unit_vector(spec->axis, axis); /* check_spec() made sure it has one */
     const grn__network_mark mark = grn__network_mark_now(net);
     const size_t n_grains = mark.grains;
     rc = lay_grains(net, spec, &law, axis, n_grains);
