@@ -724,6 +724,48 @@ int grn_sim_displacement(const grn_sim *s, size_t g, double u[2])
     return get_grain_vector(s, g, u, 0);
 }
 
+int grn_sim_grain(const grn_sim *s, size_t g, double *mass, double *radius, double ref[2])
+{
+    if (!s)
+        return GRN_EINVAL;
+    if (g >= s->n_grains)
+        return GRN_ERANGE; /* a const getter records no message (status.h) */
+    if (mass)
+        *mass = s->mass[g];
+    if (radius)
+        *radius = s->radius[g];
+    if (ref) {
+        ref[0] = s->ref[2 * g];
+        ref[1] = s->ref[2 * g + 1];
+    }
+    return GRN_OK;
+}
+
+int grn_sim_chain_count(const grn_sim *s, size_t *count)
+{
+    if (!s || !count)
+        return GRN_EINVAL;
+    *count = s->n_chains;
+    return GRN_OK;
+}
+
+int grn_sim_chain(const grn_sim *s, size_t chain, size_t *first, size_t *n, double axis[2])
+{
+    if (!s)
+        return GRN_EINVAL;
+    if (chain >= s->n_chains)
+        return GRN_ERANGE;
+    if (first)
+        *first = s->chain_first[chain];
+    if (n)
+        *n = s->chain_n[chain];
+    if (axis) {
+        axis[0] = s->chain_axis[2 * chain];
+        axis[1] = s->chain_axis[2 * chain + 1];
+    }
+    return GRN_OK;
+}
+
 int grn_sim_strike_chain(grn_sim *s, size_t chain, double vimp)
 {
     if (!s)

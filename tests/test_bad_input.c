@@ -1417,6 +1417,12 @@ static int valid_sim(fixture *fx)
     X(M, integrator_out_null, "grn_sim_integrator: type NULL", GRN_EINVAL, ERR_NONE, return grn_sim_integrator(fx->sim, NULL);) \
     X(M, stats_null, "grn_sim_stats: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(NULL, &fx->out.stats);) \
     X(M, stats_out_null, "grn_sim_stats: stats NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(fx->sim, NULL);) \
+    X(M, grain_null, "grn_sim_grain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_grain(NULL, 0, NULL, NULL, NULL);) \
+    X(M, grain_range, "grn_sim_grain: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_grain(fx->sim, CHAIN_N, NULL, NULL, NULL);) \
+    X(M, chain_count_null, "grn_sim_chain_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(NULL, &fx->out.z[0]);) \
+    X(M, chain_count_out_null, "grn_sim_chain_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(fx->sim, NULL);) \
+    X(M, chain_null, "grn_sim_chain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain(NULL, 0, NULL, NULL, NULL);) \
+    X(M, chain_range, "grn_sim_chain: chain 5", GRN_ERANGE, ERR_NONE, return grn_sim_chain(fx->sim, 5, NULL, NULL, NULL);) \
     X(M, is_junction_null, "grn_sim_is_junction: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_is_junction(NULL, 0, &fx->out.i);) \
     X(M, is_junction_range, "grn_sim_is_junction: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_is_junction(fx->sim, CHAIN_N, &fx->out.i);) \
     X(M, is_junction_big, "grn_sim_is_junction: g = 100 (a grain of the Y)", GRN_ERANGE, ERR_NONE, \

@@ -280,6 +280,43 @@ static void test_barely_touching_chain_far_from_origin_stays_at_rest(void **stat
 
 /* ---- getters and dt -------------------------------------------------------------- */
 
+/* The simulation reports the grains and chains of the network it copied. */
+static void test_grain_and_chain_getters_report_the_network(void **state)
+{
+    fixture *f = *state;
+    assert_ok(grn_network_create(&f->net));
+    grn_chain_spec c = GRN_CHAIN_SPEC_INIT;
+    c.n = 4;
+    c.mass = 2e-3;
+    c.diameter = 6e-3;
+    c.origin[0] = 1.0;
+    c.axis[0] = 0.0;
+    c.axis[1] = 1.0;
+    size_t first_chain, second_chain;
+    assert_ok(grn_chain_add(f->net, &c, &first_chain));
+    c.n = 3;
+    c.origin[0] = -1.0;
+    assert_ok(grn_chain_add(f->net, &c, &second_chain));
+    assert_ok(grn_sim_create(&f->sim, f->net, NULL));
+    size_t count = 0, first = 99, n = 0;
+    double axis[2] = {0.0, 0.0};
+    assert_ok(grn_sim_chain_count(f->sim, &count));
+    assert_int_equal(count, 2);
+    assert_ok(grn_sim_chain(f->sim, second_chain, &first, &n, axis));
+    assert_int_equal(first, 4);
+    assert_int_equal(n, 3);
+    assert_true(axis[0] == 0.0 && axis[1] == 1.0);
+    for (size_t g = 0; g < 7; g++) {
+        double m, r, ref[2], net_m, net_r, net_ref[2];
+        assert_ok(grn_sim_grain(f->sim, g, &m, &r, ref));
+        assert_ok(grn_network_grain(f->net, g, &net_m, &net_r, net_ref, NULL));
+        assert_true(m == net_m && r == net_r && ref[0] == net_ref[0] && ref[1] == net_ref[1]);
+    }
+    double ref[2];
+    assert_ok(grn_sim_grain(f->sim, 5, NULL, NULL, ref));
+    assert_true(ref[0] == -1.0 && ref[1] == 2 * 6e-3); /* grain 2 of its chain */
+}
+
 static void test_getters_reject_null(void **state)
 {
     (void)state;
@@ -1284,6 +1321,7 @@ int main(void)
         cmocka_unit_test(test_create_rejects_contact_between_coincident_grains),
         cmocka_unit_test(test_simulation_keeps_its_own_copy_of_the_network),
         cmocka_unit_test(test_barely_touching_chain_far_from_origin_stays_at_rest),
+        fixture_test(test_grain_and_chain_getters_report_the_network),
         cmocka_unit_test(test_getters_reject_null),
         cmocka_unit_test(test_is_junction_rejects_bad_grain),
         cmocka_unit_test(test_set_dt_rejects_bad_steps_and_keeps_dt),

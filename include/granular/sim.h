@@ -125,6 +125,28 @@ GRN_API int grn_sim_stats(const grn_sim *sim, grn_integrator_stats *stats);
  */
 GRN_API int grn_sim_is_junction(const grn_sim *sim, size_t g, int *is_junction);
 
+/**
+ * Grain g as the simulation holds it: its mass (kg), radius (m) and
+ * reference position (m), the values grn_network_grain() reports (a wall:
+ * mass INFINITY, radius 0, a point of its plane). Any output may be NULL.
+ * @return GRN_OK, GRN_EINVAL (sim NULL) or GRN_ERANGE (no such grain)
+ */
+GRN_API int grn_sim_grain(const grn_sim *sim, size_t g, double *mass, double *radius,
+                          double ref[2]);
+
+/** Number of chains the simulation's network declared (grn_chain_add()). */
+GRN_API int grn_sim_chain_count(const grn_sim *sim, size_t *count);
+
+/**
+ * Chain `chain` of the simulation: its grains 1 .. n (chain.h) are the
+ * simulation's grains first .. first + n - 1 (the striker is the last),
+ * laid along the unit vector axis (from grain 1 toward grain n). Any
+ * output may be NULL.
+ * @return GRN_OK, GRN_EINVAL (sim NULL) or GRN_ERANGE (no such chain)
+ */
+GRN_API int grn_sim_chain(const grn_sim *sim, size_t chain, size_t *first, size_t *n,
+                          double axis[2]);
+
 /** Back to rest: zero displacements and velocities, t = 0, errors cleared. */
 GRN_API int grn_sim_reset(grn_sim *sim);
 
