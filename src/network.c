@@ -1,3 +1,5 @@
+#include <stdarg.h>
+#include <stdio.h>
 /* Networks: grains, contacts, named regions (see network.h). */
 #include <stdlib.h>
 #include <string.h>
@@ -259,6 +261,48 @@ void grn__network_truncate(grn_network *net, grn__network_mark mark)
         net->n_grains = mark.grains;
     if (net->n_chains > mark.chains)
         net->n_chains = mark.chains;
+}
+
+int grn_network_mark_take(const grn_network *net, grn_network_mark *mark)
+{
+    if (!net || !mark)
+        return GRN_EINVAL;
+    const grn__network_mark m = grn__network_mark_now(net);
+    mark->grains = m.grains;
+    mark->contacts = m.contacts;
+    mark->regions = m.regions;
+    mark->chains = m.chains;
+    return GRN_OK;
+}
+
+int grn_network_rollback(grn_network *net, const grn_network_mark *mark)
+{
+    if (!net)
+        return GRN_EINVAL;
+    if (!mark)
+        return grn__fail(net->err, GRN_EINVAL, "NULL mark");
+    if (mark->grains > net->n_grains || mark->contacts > net->n_contacts ||
+        mark->regions > net->n_regions || mark->chains > net->n_chains)
+        return grn__fail(net->err, GRN_EINVAL,
+                         "the mark (%zu grains, %zu contacts, %zu regions, %zu chains) is larger "
+                         "than the network (%zu, %zu, %zu, %zu)",
+                         mark->grains, mark->contacts, mark->regions, mark->chains, net->n_grains,
+                         net->n_contacts, net->n_regions, net->n_chains);
+    const grn__network_mark m = {mark->grains, mark->contacts, mark->regions, mark->chains};
+    grn__network_truncate(net, m);
+    grn__clear_error(net->err);
+    return GRN_OK;
+}
+
+int grn_network_set_error(grn_network *net, int status, const char *fmt, ...)
+{
+    if (!net || !fmt)
+        return status;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(net->err, GRN_ERRMSG_SIZE, fmt, ap);
+    va_end(ap);
+    return status;
 }
 
 int grn_network_set_material(grn_network *net, size_t g, const grn_material *material)

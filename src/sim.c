@@ -4,6 +4,7 @@
  * caller.
  */
 #include <float.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -722,6 +723,17 @@ int grn_sim_velocity(const grn_sim *s, size_t g, double v[2])
 int grn_sim_displacement(const grn_sim *s, size_t g, double u[2])
 {
     return get_grain_vector(s, g, u, 0);
+}
+
+int grn_sim_set_error(grn_sim *s, int status, const char *fmt, ...)
+{
+    if (!s || !fmt)
+        return status;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->err, GRN_ERRMSG_SIZE, fmt, ap);
+    va_end(ap);
+    return status;
 }
 
 int grn_sim_grain(const grn_sim *s, size_t g, double *mass, double *radius, double ref[2])

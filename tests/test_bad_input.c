@@ -908,6 +908,20 @@ static int make_network(fixture *fx)
     X(M, region_count_out_null, "grn_network_region_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_network_region_count(fx->net, NULL);) \
     X(M, chain_count_null, "grn_network_chain_count: net NULL", GRN_EINVAL, ERR_NONE, return grn_network_chain_count(NULL, &fx->out.z[0]);) \
     X(M, chain_count_out_null, "grn_network_chain_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_network_chain_count(fx->net, NULL);) \
+    X(M, mark_null, "grn_network_mark_take: net NULL", GRN_EINVAL, ERR_NONE, \
+      grn_network_mark m; return grn_network_mark_take(NULL, &m);) \
+    X(M, mark_out_null, "grn_network_mark_take: mark NULL", GRN_EINVAL, ERR_NONE, return grn_network_mark_take(fx->net, NULL);) \
+    X(M, rollback_null, "grn_network_rollback: net NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_network_mark m = {0, 0, 0, 0}; return grn_network_rollback(NULL, &m);) \
+    X(M, rollback_mark_null, "grn_network_rollback: mark NULL", GRN_EINVAL, ERR_NET, return grn_network_rollback(fx->net, NULL);) \
+    X(M, rollback_too_large, "grn_network_rollback: a mark with more grains than the network", GRN_EINVAL, ERR_NET, \
+      const grn_network_mark m = {CHAIN_N + 1, 0, 0, 0}; return grn_network_rollback(fx->net, &m);) \
+    X(M, set_error_net_null, "grn_network_set_error: net NULL returns the status", GRN_EINVAL, ERR_NONE, \
+      return grn_network_set_error(NULL, GRN_EINVAL, "x");) \
+    X(M, set_error_fmt_null, "grn_network_set_error: fmt NULL records nothing", GRN_EDOMAIN, ERR_NONE, \
+      return grn_network_set_error(fx->net, GRN_EDOMAIN, NULL);) \
+    X(M, sim_set_error_null, "grn_sim_set_error: sim NULL returns the status", GRN_EINVAL, ERR_NONE, \
+      return grn_sim_set_error(NULL, GRN_EINVAL, "x");) \
     X(M, set_material_null, "grn_network_set_material: net NULL", GRN_EINVAL, ERR_NONE, \
       const grn_material m = GRN_MATERIAL_PAPER_STEEL; return grn_network_set_material(NULL, 0, &m);) \
     X(M, set_material_range, "grn_network_set_material: g = 6", GRN_ERANGE, ERR_NET, \

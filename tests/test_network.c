@@ -566,6 +566,47 @@ static void test_chain_getters_reject_bad_indices(void **state)
     grn_network_destroy(net);
 }
 
+/* A rollback to a mark removes what was added after it and nothing else;
+ * a message set from outside is the network's last error. */
+static void test_rollback_undoes_additions_after_the_mark(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    grn_chain_spec c = GRN_CHAIN_SPEC_INIT;
+    c.n = 3;
+    c.region = "first";
+    size_t chain;
+    assert_int_equal(grn_chain_add(net, &c, &chain), GRN_OK);
+    grn_network_mark mark;
+    assert_int_equal(grn_network_mark_take(net, &mark), GRN_OK);
+    assert_int_equal(mark.grains, 3);
+    assert_int_equal(mark.contacts, 2);
+    c.n = 4;
+    c.region = "second";
+    c.origin[1] = 1.0;
+    assert_int_equal(grn_chain_add(net, &c, &chain), GRN_OK);
+    const double p[2] = {0.0, -1.0}, nrm[2] = {0.0, 1.0};
+    assert_int_equal(grn_network_add_wall(net, p, nrm, NULL), GRN_OK);
+    assert_int_equal(grn_network_rollback(net, &mark), GRN_OK);
+    size_t grains, contacts, regions, chains;
+    assert_int_equal(grn_network_grain_count(net, &grains), GRN_OK);
+    assert_int_equal(grn_network_contact_count(net, &contacts), GRN_OK);
+    assert_int_equal(grn_network_region_count(net, &regions), GRN_OK);
+    assert_int_equal(grn_network_chain_count(net, &chains), GRN_OK);
+    assert_int_equal(grains, 3);
+    assert_int_equal(contacts, 2);
+    assert_int_equal(regions, 1);
+    assert_int_equal(chains, 1);
+    size_t found;
+    assert_int_equal(grn_network_find_region(net, "second", &found), GRN_ENOTFOUND);
+    assert_int_equal(grn_network_find_region(net, "first", &found), GRN_OK);
+    assert_int_equal(grn_network_set_error(net, GRN_EDOMAIN, "angle %d too steep", 91),
+                     GRN_EDOMAIN);
+    assert_string_equal(grn_network_last_error(net), "angle 91 too steep");
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -588,6 +629,7 @@ int main(void)
         cmocka_unit_test(test_chain_add_rejects_bad_specs_and_keeps_the_network),
         cmocka_unit_test(test_chain_with_versioned_law_is_rejected),
         cmocka_unit_test(test_chain_with_bad_region_name_is_rolled_back),
+        cmocka_unit_test(test_rollback_undoes_additions_after_the_mark),
         cmocka_unit_test(test_chain_getters_reject_bad_indices),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -313,6 +313,8 @@ static void test_grain_and_chain_getters_report_the_network(void **state)
         assert_true(m == net_m && r == net_r && ref[0] == net_ref[0] && ref[1] == net_ref[1]);
     }
     double ref[2];
+    assert_int_equal(grn_sim_set_error(f->sim, GRN_ERANGE, "grain %d", 12), GRN_ERANGE);
+    assert_string_equal(grn_sim_last_error(f->sim), "grain 12");
     assert_ok(grn_sim_grain(f->sim, 5, NULL, NULL, ref));
     assert_true(ref[0] == -1.0 && ref[1] == 2 * 6e-3); /* grain 2 of its chain */
 }

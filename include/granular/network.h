@@ -128,6 +128,34 @@ GRN_API int grn_network_region(const grn_network *net, size_t r,
                                const char **name, size_t *n_grains,
                                const size_t **grains);
 
+/** The sizes of a network at one moment (grn_network_mark_take()). */
+typedef struct grn_network_mark {
+    size_t grains, contacts, regions, chains;
+} grn_network_mark;
+
+/** Take a mark of the network's current sizes. @return GRN_OK or GRN_EINVAL */
+GRN_API int grn_network_mark_take(const grn_network *net, grn_network_mark *mark);
+
+/**
+ * Undo every addition (grains, walls, contacts, regions, chains) made since
+ * `mark` was taken: how a builder that fails half way leaves the network as
+ * it found it. Changes to grains older than the mark (materials, fixing)
+ * stay.
+ * @return GRN_OK, GRN_EINVAL (NULL, or a mark larger than the network: not
+ *         taken from it, or taken before an earlier rollback)
+ */
+GRN_API int grn_network_rollback(grn_network *net, const grn_network_mark *mark);
+
+/**
+ * Record a message as the network's last error and return `status`: how a
+ * builder written on top of the library reports its failures the way the
+ * library's own do (`return grn_network_set_error(net, GRN_EINVAL, ...)`).
+ * The message is formatted as printf() does and cut to the library's
+ * message size. net NULL or fmt NULL: nothing is recorded.
+ */
+GRN_API int grn_network_set_error(grn_network *net, int status, const char *fmt, ...)
+    GRN_PRINTF_LIKE(3, 4);
+
 /**
  * Give grain g of a network a material (copied). Grains start without one.
  * @return GRN_OK, GRN_EINVAL or GRN_ERANGE (net's message says why)

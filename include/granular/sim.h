@@ -101,6 +101,14 @@ GRN_API void grn_sim_destroy(grn_sim *sim);
 /** Last error message of this simulation ("" if none). */
 GRN_API const char *grn_sim_last_error(const grn_sim *sim);
 
+/**
+ * Record a message as the simulation's last error and return `status`, as
+ * grn_network_set_error() does for a network: for measurements and launches
+ * written on top of the library.
+ */
+GRN_API int grn_sim_set_error(grn_sim *sim, int status, const char *fmt, ...)
+    GRN_PRINTF_LIKE(3, 4);
+
 /** The model in use. */
 GRN_API int grn_sim_model(const grn_sim *sim, grn_model *model);
 /** Number of grains. */

@@ -19,6 +19,15 @@
 extern "C" {
 #endif
 
+/** Marks a printf-like function so that compilers check its arguments. */
+#if defined(__MINGW32__)
+#define GRN_PRINTF_LIKE(fmt, args) __attribute__((format(gnu_printf, fmt, args)))
+#elif defined(__GNUC__) || defined(__clang__)
+#define GRN_PRINTF_LIKE(fmt, args) __attribute__((format(printf, fmt, args)))
+#else
+#define GRN_PRINTF_LIKE(fmt, args)
+#endif
+
 /** X(name, value, description) for every status code. */
 #define GRN_STATUS_LIST(X)                                                     \
     X(GRN_OK, 0, "success")                                                    \
