@@ -293,7 +293,7 @@ static int observe_linearisation(void *ctx, const grn_sim *sim)
     (void)sim;
     run *x = ctx;
     sample_linearisation(x);
-    return axial_rejected(x) ? AXIAL_REJECTED : GRN_OK;
+    return axial_rejected(x) ? GRN_OBSERVER_STOP : GRN_OK;
 }
 
 /* Whole steps of dt toward t_target in one stepping call, sampling the
@@ -308,7 +308,7 @@ static int step_sampled(run *x, unsigned long long n, unsigned long long stride)
         return grn__fail(x->sim->err, rc, "out of memory for the linearisation sampler");
     rc = grn_sim_step(x->sim, n);
     grn__sim_remove_observer(x->sim, x);
-    return rc;
+    return rc == GRN_OK && axial_rejected(x) ? AXIAL_REJECTED : rc;
 }
 
 /* Step to time t_target, sampling the linearisation error about

@@ -471,12 +471,7 @@ void grn_sim_destroy(grn_sim *s)
 {
     if (!s)
         return;
-    while (s->n_observers > 0) {
-        grn__observer *o = &s->observers[--s->n_observers];
-        if (o->destroy)
-            o->destroy(o->ctx);
-    }
-    free(s->observers);
+    grn__observers_destroy(&s->observers);
     grn__loads_free(s);
     for (size_t r = 0; r < s->n_regions && s->region_grains; r++)
         free(s->region_grains[r]);
@@ -587,9 +582,7 @@ int grn_sim_is_junction(const grn_sim *s, size_t g, int *is_junction)
 static void state_changed(grn_sim *s)
 {
     s->ready = 0;
-    for (size_t k = 0; k < s->n_observers; k++)
-        if (s->observers[k].restart)
-            s->observers[k].restart(s->observers[k].ctx, s);
+    grn__observers_restart(&s->observers, s);
 }
 
 int grn_sim_reset(grn_sim *s)
@@ -1192,19 +1185,17 @@ static int ensure_ready(grn_sim *s)
 
 static int notify_observers(grn_sim *s)
 {
-    for (size_t k = 0; k < s->n_observers; k++) {
-        grn__observer *o = &s->observers[k];
-        if (--o->countdown > 0)
-            continue;
-        o->countdown = o->stride;
-        if (s->sleeping)
-            grn__sleep_sync(s);
-        int rc = o->fn(o->ctx, s);
-        if (rc == GRN_EUNSTABLE)
-            return grn__sim_fail_unstable(s, "a probe saw a non-finite value");
-        if (rc != GRN_OK)
-            return grn__fail(s->err, rc, "a probe failed: %s", grn_strerror(rc));
-    }
+    if (s->sleeping && grn__observers_due(&s->observers))
+        grn__sleep_sync(s);
+    int stop;
+    const int rc = grn__observers_after_step(&s->observers, s, &stop);
+    s->stop_requested |= stop;
+    if (rc == GRN_EUNSTABLE)
+        return grn__sim_fail_unstable(s, "an observer saw a non-finite value");
+    if (rc == GRN_ENOMEM)
+        return grn__fail(s->err, rc, "an observer ran out of memory");
+    if (rc != GRN_OK)
+        return grn__fail(s->err, rc, "an observer failed: %s", grn_strerror(rc));
     return GRN_OK;
 }
 
@@ -1269,7 +1260,7 @@ static int step_once(grn_sim *s, double h)
         if (rc != GRN_OK)
             return rc;
     }
-    return s->n_observers ? notify_observers(s) : GRN_OK;
+    return s->observers.n ? notify_observers(s) : GRN_OK;
 }
 
 /* End of a stepping call: sleeping dofs brought up to date, full check. */
@@ -1287,7 +1278,8 @@ int grn_sim_step(grn_sim *s, unsigned long long n)
     if (!s)
         return GRN_EINVAL;
     int rc = ensure_ready(s);
-    for (unsigned long long k = 0; k < n && rc == GRN_OK; k++)
+    s->stop_requested = 0;
+    for (unsigned long long k = 0; k < n && rc == GRN_OK && !s->stop_requested; k++)
         rc = step_once(s, s->dt);
     return finish_call(s, rc);
 }
@@ -1299,7 +1291,8 @@ int grn_sim_advance_to(grn_sim *s, double t_end)
     if (!isfinite(t_end) || t_end < s->t)
         return grn__fail(s->err, GRN_EINVAL, "cannot advance from t = %g s to %g s", s->t, t_end);
     int rc = ensure_ready(s);
-    while (rc == GRN_OK && s->t < t_end) {
+    s->stop_requested = 0;
+    while (rc == GRN_OK && s->t < t_end && !s->stop_requested) {
         double left = t_end - s->t;
         if (left <= 1e-9 * s->dt) {
             /* closer than any step worth taking: the state is that of t_end
@@ -1320,111 +1313,95 @@ int grn_sim_advance_to(grn_sim *s, double t_end)
     return finish_call(s, rc);
 }
 
-static double grain_speed(const grn_sim *s, size_t g)
-{
-    const double *x = s->v + s->dof0[g];
-    return s->ndof[g] == 1 ? fabs(x[0]) : hypot(x[0], x[1]);
-}
+/* ---- observers ---------------------------------------------------------------------- */
 
-static double largest_speed(const grn_sim *s)
-{
-    double m = 0.0;
-    for (size_t g = 0; g < s->n_grains; g++) {
-        double sp = grain_speed(s, g);
-        m = sp > m ? sp : m;
-    }
-    return m;
-}
-
-/* Vertex of the parabola through (t0, y0), (t1, y1), (t2, y2), t0 < t1 < t2,
- * y1 the largest: time and value of the maximum; (t1, y1) itself when the
- * parabola has no finite maximum (no curvature, or a step too short to
- * change the time: t0 == t1 or t1 == t2). */
-static void parabola_peak(const double t[3], const double y[3], double *tp, double *yp)
-{
-    *tp = t[1];
-    *yp = y[1];
-    double h0 = t[1] - t[0], h1 = t[2] - t[1];
-    if (!(h0 > 0.0 && h1 > 0.0))
-        return;
-    double d0 = (y[1] - y[0]) / h0, d1 = (y[2] - y[1]) / h1;
-    double curv = (d1 - d0) / (h0 + h1); /* half the second derivative */
-    if (!(curv < 0.0))
-        return;
-    double slope1 = (d0 * h1 + d1 * h0) / (h0 + h1); /* derivative at t1 */
-    double dt = -slope1 / (2.0 * curv);
-    const double t_vertex = t[1] + dt, y_vertex = y[1] + slope1 * dt + curv * dt * dt;
-    if (isfinite(t_vertex) && isfinite(y_vertex)) {
-        *tp = t_vertex;
-        *yp = y_vertex;
-    }
-}
-
-int grn_sim_advance_to_peak(grn_sim *s, size_t g, double t_limit, double *t_peak,
-                            double *v_peak)
+int grn_sim_add_observer(grn_sim *s, const grn_observer *o, size_t *id)
 {
     if (!s)
         return GRN_EINVAL;
-    if (g >= s->n_grains)
-        return grn__fail(s->err, GRN_ERANGE, "grain %zu: the simulation has %zu grains", g,
-                         s->n_grains);
-    if (!isfinite(t_limit) || !(t_limit > s->t))
-        return grn__fail(s->err, GRN_EINVAL, "time limit %g s is not after t = %g s", t_limit, s->t);
-    int rc = ensure_ready(s);
-    if (rc != GRN_OK)
-        return finish_call(s, rc);
-    const double threshold = 1e-6 * largest_speed(s);
-    double t[3] = {0.0, 0.0, s->t}, y[3] = {0.0, 0.0, grain_speed(s, g)};
-    int samples = 1;
-    while (s->t < t_limit) {
-        rc = step_once(s, s->dt);
-        if (rc != GRN_OK)
-            return finish_call(s, rc);
-        t[0] = t[1], y[0] = y[1];
-        t[1] = t[2], y[1] = y[2];
-        t[2] = s->t, y[2] = grain_speed(s, g);
-        samples += samples < 3;
-        if (samples == 3 && y[1] > threshold && y[2] < y[1] && y[1] >= y[0]) {
-            rc = finish_call(s, GRN_OK);
-            if (rc != GRN_OK)
-                return rc;
-            double tp, yp;
-            parabola_peak(t, y, &tp, &yp);
-            if (t_peak)
-                *t_peak = tp;
-            if (v_peak)
-                *v_peak = yp;
-            return GRN_OK;
-        }
-    }
-    rc = finish_call(s, GRN_OK);
-    if (rc != GRN_OK)
-        return rc;
-    return grn__fail(s->err, GRN_ENOEVENT, "grain %zu reached no speed maximum before t = %g s", g,
-                     t_limit);
+    if (!o)
+        return grn__fail(s->err, GRN_EINVAL, "NULL observer");
+    if (o->struct_size != sizeof *o)
+        return grn__fail(s->err, GRN_EVERSION, "grn_observer size %zu, expected %zu",
+                         o->struct_size, sizeof *o);
+    if (!o->step || o->stride < 1)
+        return grn__fail(s->err, GRN_EINVAL, "an observer needs a step callback and a stride >= 1");
+    if (grn__observers_add(&s->observers, o, id) != GRN_OK)
+        return grn__fail(s->err, GRN_ENOMEM, "out of memory for an observer");
+    grn__clear_error(s->err);
+    return GRN_OK;
 }
 
-/* ---- observers ---------------------------------------------------------------------- */
+int grn_sim_remove_observer(grn_sim *s, size_t id)
+{
+    if (!s)
+        return GRN_EINVAL;
+    if (grn__observers_remove(&s->observers, id) != GRN_OK)
+        return grn__fail(s->err, GRN_ERANGE, "no observer %zu is attached", id);
+    return GRN_OK; /* the last error stays: a failed call's clean-up keeps its message */
+}
 
+/* The internal form: observers identified by their context. */
 int grn__sim_add_observer(grn_sim *s, int (*fn)(void *, const grn_sim *),
                           void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
                           void *ctx, size_t stride)
 {
-    if (grn__reserve((void **)&s->observers, &s->cap_observers, s->n_observers + 1,
-                     sizeof(grn__observer)) != GRN_OK)
-        return GRN_ENOMEM;
-    grn__observer o = {fn, restart, destroy, ctx, stride, stride};
-    s->observers[s->n_observers++] = o;
-    return GRN_OK;
+    grn_observer o = GRN_OBSERVER_INIT;
+    o.step = fn;
+    o.restart = restart;
+    o.destroy = destroy;
+    o.ctx = ctx;
+    o.stride = stride;
+    return grn__observers_add(&s->observers, &o, NULL);
 }
 
 void grn__sim_remove_observer(grn_sim *s, const void *ctx)
 {
-    for (size_t k = 0; k < s->n_observers; k++)
-        if (s->observers[k].ctx == ctx) {
-            memmove(s->observers + k, s->observers + k + 1,
-                    (s->n_observers - k - 1) * sizeof(grn__observer));
-            s->n_observers--;
+    for (size_t k = 0; k < s->observers.n; k++)
+        if (s->observers.list[k].spec.ctx == ctx) {
+            grn__observers_remove(&s->observers, s->observers.list[k].id);
             return;
         }
+}
+
+int grn_sim_contact_count(const grn_sim *s, size_t *count)
+{
+    if (!s || !count)
+        return GRN_EINVAL;
+    *count = s->n_contacts;
+    return GRN_OK;
+}
+
+int grn_sim_contact(const grn_sim *s, size_t c, size_t *i, size_t *j, double *z)
+{
+    if (!s)
+        return GRN_EINVAL;
+    if (c >= s->n_contacts)
+        return GRN_ERANGE; /* a const getter records no message (status.h) */
+    double overlap = 0.0;
+    if (z) {
+        grn__kernel_overlaps(s, c, 1, &overlap);
+        if (!isfinite(overlap))
+            return GRN_EUNSTABLE;
+        *z = overlap;
+    }
+    if (i)
+        *i = s->ci[c];
+    if (j)
+        *j = s->cj[c];
+    return GRN_OK;
+}
+
+int grn_sim_state_view(const grn_sim *s, grn_state_view *view)
+{
+    if (!s || !view)
+        return GRN_EINVAL;
+    view->n_dof = s->n_dof;
+    view->n_grains = s->n_grains;
+    view->q = s->q;
+    view->v = s->v;
+    view->dof0 = s->dof0;
+    view->ndof = s->ndof;
+    view->axis = s->axis;
+    return GRN_OK;
 }

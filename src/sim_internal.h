@@ -4,6 +4,7 @@
 
 #include "granular/sim.h"
 #include "internal.h"
+#include "observe.h"
 
 /* Contacts are evaluated in blocks of this many, so overlaps and forces stay
  * in a small buffer in cache and each block costs one law call. */
@@ -128,16 +129,6 @@ typedef struct grn__drive {
     double work, power; /* work done on the grains since the reference; power now */
 } grn__drive;
 
-/* A callback run after every `stride` steps (trace probes), and one run
- * when the state is set from outside (grn_sim_reset(), the setters). */
-typedef struct grn__observer {
-    int (*fn)(void *ctx, const grn_sim *sim);
-    void (*restart)(void *ctx, const grn_sim *sim); /* NULL: nothing to do */
-    void (*destroy)(void *ctx); /* called when the simulation is destroyed */
-    void *ctx;
-    size_t stride, countdown;
-} grn__observer;
-
 struct grn_sim {
     grn_model model;
     double dt;
@@ -248,8 +239,8 @@ struct grn_sim {
     unsigned settle_countdown;     /* steps to the next look for sleepers */
     int carve_pending;             /* the next look splits windows (sleep.c) */
 
-    grn__observer *observers;
-    size_t n_observers, cap_observers;
+    grn__observers observers; /* observe.c */
+    int stop_requested;        /* an observer asked to end the stepping call */
 
     /* loads and drivers (sim.c): a loaded or driven dof is restless and
      * never sleeps; f_ext holds each dof's constant external force, from
@@ -309,7 +300,7 @@ static inline void grn__planar_rest(const grn_sim *s, const grn__run *r, size_t 
     *sy = *L * s->normal[2 * c + 1];
 }
 
-/* Attach / detach an observer. */
+/* Attach / detach an internal observer (the Y scene's sampler). */
 int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
                           void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
                           void *ctx, size_t stride);

@@ -341,6 +341,22 @@ static void fill_outputs(outputs *o)
     o->ssmodel.struct_size = sizeof o->ssmodel;
 }
 
+static int observer_does_nothing(void *ctx, const grn_sim *sim)
+{
+    (void)ctx;
+    (void)sim;
+    return GRN_OK;
+}
+
+/* An observer spec with the given stride. */
+static grn_observer observer_spec(size_t stride)
+{
+    grn_observer o = GRN_OBSERVER_INIT;
+    o.step = observer_does_nothing;
+    o.stride = stride;
+    return o;
+}
+
 static void fixture_build(fixture *fx)
 {
     memset(fx, 0, sizeof *fx);
@@ -1431,6 +1447,27 @@ static int valid_sim(fixture *fx)
     X(M, integrator_out_null, "grn_sim_integrator: type NULL", GRN_EINVAL, ERR_NONE, return grn_sim_integrator(fx->sim, NULL);) \
     X(M, stats_null, "grn_sim_stats: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(NULL, &fx->out.stats);) \
     X(M, stats_out_null, "grn_sim_stats: stats NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(fx->sim, NULL);) \
+    X(M, add_observer_null, "grn_sim_add_observer: sim NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_observer o = observer_spec(1); return grn_sim_add_observer(NULL, &o, NULL);) \
+    X(M, add_observer_spec_null, "grn_sim_add_observer: observer NULL", GRN_EINVAL, ERR_SIM, \
+      return grn_sim_add_observer(fx->sim, NULL, NULL);) \
+    X(M, add_observer_no_step, "grn_sim_add_observer: no step callback", GRN_EINVAL, ERR_SIM, \
+      grn_observer o = observer_spec(1); o.step = NULL; return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, add_observer_stride0, "grn_sim_add_observer: stride 0", GRN_EINVAL, ERR_SIM, \
+      const grn_observer o = observer_spec(0); return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, add_observer_size, "grn_sim_add_observer: struct_size of a newer library", GRN_EVERSION, ERR_SIM, \
+      grn_observer o = observer_spec(1); o.struct_size += 8; return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, remove_observer_null, "grn_sim_remove_observer: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_remove_observer(NULL, 0);) \
+    X(M, remove_observer_none, "grn_sim_remove_observer: no observer 12345", GRN_ERANGE, ERR_SIM, \
+      return grn_sim_remove_observer(fx->sim, 12345);) \
+    X(M, contact_count_null, "grn_sim_contact_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(NULL, &fx->out.z[0]);) \
+    X(M, contact_count_out_null, "grn_sim_contact_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(fx->sim, NULL);) \
+    X(M, contact_null, "grn_sim_contact: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact(NULL, 0, NULL, NULL, &fx->out.d[0]);) \
+    X(M, contact_range, "grn_sim_contact: contact 5 of 5", GRN_ERANGE, ERR_NONE, \
+      return grn_sim_contact(fx->sim, CHAIN_N - 1, &fx->out.z[0], &fx->out.z[1], &fx->out.d[0]);) \
+    X(M, state_view_null, "grn_sim_state_view: sim NULL", GRN_EINVAL, ERR_NONE, \
+      grn_state_view v; return grn_sim_state_view(NULL, &v);) \
+    X(M, state_view_out_null, "grn_sim_state_view: view NULL", GRN_EINVAL, ERR_NONE, return grn_sim_state_view(fx->sim, NULL);) \
     X(M, grain_null, "grn_sim_grain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_grain(NULL, 0, NULL, NULL, NULL);) \
     X(M, grain_range, "grn_sim_grain: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_grain(fx->sim, CHAIN_N, NULL, NULL, NULL);) \
     X(M, chain_count_null, "grn_sim_chain_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(NULL, &fx->out.z[0]);) \

@@ -319,6 +319,156 @@ static void test_grain_and_chain_getters_report_the_network(void **state)
     assert_true(ref[0] == -1.0 && ref[1] == 2 * 6e-3); /* grain 2 of its chain */
 }
 
+/* ---- observers ------------------------------------------------------------------ */
+
+typedef struct counting_observer {
+    size_t steps, restarts, destroys;
+    size_t stop_after; /* return GRN_OBSERVER_STOP at this call (0: never) */
+    int fail_with;     /* status returned at stop_after instead, if not 0 */
+    double last_t;
+} counting_observer;
+
+static int count_step(void *ctx, const grn_sim *sim)
+{
+    counting_observer *c = ctx;
+    c->steps++;
+    assert_ok(grn_sim_time(sim, &c->last_t));
+    if (c->stop_after && c->steps == c->stop_after)
+        return c->fail_with ? c->fail_with : GRN_OBSERVER_STOP;
+    return GRN_OK;
+}
+
+static void count_restart(void *ctx, const grn_sim *sim)
+{
+    (void)sim;
+    ((counting_observer *)ctx)->restarts++;
+}
+
+static void count_destroy(void *ctx) { ((counting_observer *)ctx)->destroys++; }
+
+static grn_observer counting_spec(counting_observer *c, size_t stride)
+{
+    grn_observer o = GRN_OBSERVER_INIT;
+    o.step = count_step;
+    o.restart = count_restart;
+    o.destroy = count_destroy;
+    o.ctx = c;
+    o.stride = stride;
+    return o;
+}
+
+/* An observer runs after every stride steps; GRN_OBSERVER_STOP ends the
+ * stepping call after that step with GRN_OK, an error ends it with the
+ * error; restart runs on a setter, destroy with the simulation, not on
+ * removal. */
+static void test_observers_stride_stop_error_restart_destroy(void **state)
+{
+    fixture *f = *state;
+    size_t chain;
+    f->net = small_chain(SMALL_N, &chain);
+    assert_ok(grn_sim_create(&f->sim, f->net, NULL));
+    assert_ok(grn_sim_strike_chain(f->sim, chain, 1.0));
+    double dt;
+    assert_ok(grn_sim_dt(f->sim, &dt));
+
+    counting_observer every3 = {0, 0, 0, 0, 0, 0.0}, stopper = {0, 0, 0, 4, 0, 0.0};
+    grn_observer o3 = counting_spec(&every3, 3), os = counting_spec(&stopper, 1);
+    size_t id3, ids;
+    assert_ok(grn_sim_add_observer(f->sim, &o3, &id3));
+    assert_ok(grn_sim_add_observer(f->sim, &os, &ids));
+    assert_true(id3 != ids);
+    assert_ok(grn_sim_advance_to(f->sim, 100.0 * dt));
+    double t;
+    assert_ok(grn_sim_time(f->sim, &t));
+    assert_true(t == 4.0 * dt); /* stopped after the fourth step */
+    assert_int_equal(stopper.steps, 4);
+    assert_int_equal(every3.steps, 1);
+    assert_true(every3.last_t == 3.0 * dt);
+
+    assert_ok(grn_sim_remove_observer(f->sim, ids));
+    assert_int_equal(stopper.destroys, 0);
+    assert_status(grn_sim_remove_observer(f->sim, ids), GRN_ERANGE);
+    assert_ok(grn_sim_step(f->sim, 9));
+    assert_int_equal(every3.steps, 4);
+
+    counting_observer failing = {0, 0, 0, 2, GRN_EDOMAIN, 0.0};
+    grn_observer of = counting_spec(&failing, 1);
+    size_t idf;
+    assert_ok(grn_sim_add_observer(f->sim, &of, &idf));
+    assert_status(grn_sim_step(f->sim, 10), GRN_EDOMAIN);
+    assert_int_equal(failing.steps, 2);
+    assert_non_null(strstr(grn_sim_last_error(f->sim), "observer"));
+    assert_ok(grn_sim_remove_observer(f->sim, idf));
+
+    const double v[2] = {0.5, 0.0};
+    assert_ok(grn_sim_set_velocity(f->sim, 0, v));
+    assert_int_equal(every3.restarts, 1);
+    grn_sim_destroy(f->sim);
+    f->sim = NULL;
+    assert_int_equal(every3.destroys, 1);
+    assert_int_equal(stopper.destroys, 0);
+}
+
+/* What an observer reads: the state view agrees with the getters, a
+ * sleeping grain in free flight is up to date, and a contact's overlap is
+ * the axial chain's z = u_i - u_j. */
+typedef struct view_check {
+    size_t flyer;
+    double v_fly, calls;
+} view_check;
+
+static int check_view(void *ctx, const grn_sim *sim)
+{
+    view_check *c = ctx;
+    grn_state_view view;
+    assert_ok(grn_sim_state_view(sim, &view));
+    double t;
+    assert_ok(grn_sim_time(sim, &t));
+    for (size_t g = 0; g < view.n_grains; g++) {
+        double u[2];
+        assert_ok(grn_sim_displacement(sim, g, u));
+        assert_true(view.ndof[g] == 1);
+        assert_true(view.q[view.dof0[g]] * view.axis[2 * g] == u[0]);
+    }
+    /* grain `flyer` left the chain at t = 0 and flies freely */
+    assert_near(view.q[view.dof0[c->flyer]], -c->v_fly * t, 1e-15 * c->v_fly * t + 1e-300);
+    size_t count;
+    assert_ok(grn_sim_contact_count(sim, &count));
+    for (size_t k = 0; k < count; k++) {
+        size_t i, j;
+        double z;
+        assert_ok(grn_sim_contact(sim, k, &i, &j, &z));
+        assert_int_equal(j, i + 1);
+        const double expect = view.q[view.dof0[i]] - view.q[view.dof0[j]];
+        assert_near(z, expect, 4.0 * DBL_EPSILON * fabs(view.q[view.dof0[i]]) + 1e-300);
+    }
+    c->calls++;
+    return GRN_OK;
+}
+
+static void test_observer_reads_an_up_to_date_state(void **state)
+{
+    fixture *f = *state;
+    size_t chain;
+    f->net = small_chain(SMALL_N, &chain);
+    grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+    o.sleep = 1;
+    assert_ok(grn_sim_create(&f->sim, f->net, &o));
+    const double v[2] = {-0.3, 0.0}; /* grain 0 flies off the free end */
+    assert_ok(grn_sim_set_velocity(f->sim, 0, v));
+    view_check c = {0, 0.3, 0};
+    grn_observer obs = GRN_OBSERVER_INIT;
+    obs.step = check_view;
+    obs.ctx = &c;
+    obs.stride = 50;
+    assert_ok(grn_sim_add_observer(f->sim, &obs, NULL));
+    assert_ok(grn_sim_step(f->sim, 1000));
+    assert_true(c.calls == 20);
+    size_t awake;
+    assert_ok(grn_sim_awake_count(f->sim, &awake));
+    assert_true(awake < SMALL_N); /* the flyer was asleep while observed */
+}
+
 static void test_getters_reject_null(void **state)
 {
     (void)state;
@@ -1324,6 +1474,8 @@ int main(void)
         cmocka_unit_test(test_simulation_keeps_its_own_copy_of_the_network),
         cmocka_unit_test(test_barely_touching_chain_far_from_origin_stays_at_rest),
         fixture_test(test_grain_and_chain_getters_report_the_network),
+        fixture_test(test_observers_stride_stop_error_restart_destroy),
+        fixture_test(test_observer_reads_an_up_to_date_state),
         cmocka_unit_test(test_getters_reject_null),
         cmocka_unit_test(test_is_junction_rejects_bad_grain),
         cmocka_unit_test(test_set_dt_rejects_bad_steps_and_keeps_dt),

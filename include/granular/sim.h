@@ -217,6 +217,85 @@ GRN_API int grn_sim_advance_to(grn_sim *sim, double t_end);
 GRN_API int grn_sim_advance_to_peak(grn_sim *sim, size_t g, double t_limit,
                                     double *t_peak, double *v_peak);
 
+/** What an observer's step callback returns to end the stepping call after
+ * this step (a positive value: not an error; the call returns GRN_OK). */
+#define GRN_OBSERVER_STOP 1
+
+/**
+ * An observer of a simulation: `step` runs after every `stride` steps of
+ * any stepping call, with every grain's state up to date (sleeping grains
+ * included), and may read the simulation through any const call of this
+ * header and probe.h. It returns GRN_OK to go on, GRN_OBSERVER_STOP to end
+ * the stepping call after this step, or an error status, which ends the
+ * call with that status (GRN_EUNSTABLE marks the simulation unstable).
+ * `restart` (may be NULL) runs when the state is set from outside (reset,
+ * the setters, a new step size): the observer starts afresh from that
+ * state. `destroy` (may be NULL) runs when the simulation is destroyed with
+ * the observer still attached, so an observer may own its context.
+ */
+typedef struct grn_observer {
+    size_t struct_size; /**< sizeof(grn_observer) */
+    int (*step)(void *ctx, const grn_sim *sim);
+    void (*restart)(void *ctx, const grn_sim *sim);
+    void (*destroy)(void *ctx);
+    void *ctx;
+    size_t stride; /**< steps between calls, >= 1 */
+} grn_observer;
+
+/** An observer that does nothing yet: fill `step` (and `ctx`). */
+#define GRN_OBSERVER_INIT {sizeof(grn_observer), NULL, NULL, NULL, NULL, 1}
+
+/**
+ * Attach an observer (copied). Several may be attached; they run in the
+ * order they were attached.
+ * @param id receives the observer's id for grn_sim_remove_observer() (may
+ *           be NULL); ids are never reused
+ * @return GRN_OK, GRN_EINVAL (NULL, no step callback, stride 0),
+ *         GRN_EVERSION (struct_size) or GRN_ENOMEM
+ */
+GRN_API int grn_sim_add_observer(grn_sim *sim, const grn_observer *observer, size_t *id);
+
+/**
+ * Detach observer `id` (its destroy is not called: the caller owns its
+ * context again). The last error message stays as it was, so that the
+ * clean-up after a failed stepping call keeps that call's message.
+ * @return GRN_OK, GRN_EINVAL or GRN_ERANGE (no such observer attached)
+ */
+GRN_API int grn_sim_remove_observer(grn_sim *sim, size_t id);
+
+/** Number of contacts of the simulation. */
+GRN_API int grn_sim_contact_count(const grn_sim *sim, size_t *count);
+
+/**
+ * Contact c: its grains i, j (as the network declared them) and its
+ * overlap z (m) in the current state, as the force law sees it (positive:
+ * closed, the grains press on each other; negative: a gap). In the planar
+ * model z = r_i + r_j - |x_j - x_i| (a wall: the sphere's distance to the
+ * plane); in the axial model the linearised overlap along the rest normal
+ * (docs/physics.md). Any output may be NULL.
+ * @return GRN_OK, GRN_EINVAL, GRN_ERANGE or GRN_EUNSTABLE (not finite)
+ */
+GRN_API int grn_sim_contact(const grn_sim *sim, size_t c, size_t *i, size_t *j, double *z);
+
+/**
+ * A borrowed, read-only view of the integrated state: n_dof displacements
+ * q (m) and velocities v (m/s); grain g owns dofs dof0[g] .. dof0[g] +
+ * ndof[g] - 1 (ndof 1: along the unit axis axis[2g], axis[2g + 1]; 2: the
+ * plane's x and y). Valid until the next call that changes the simulation;
+ * up to date between stepping calls and inside observers (every grain,
+ * sleeping ones too).
+ */
+typedef struct grn_state_view {
+    size_t n_dof, n_grains;
+    const double *q, *v;
+    const size_t *dof0;
+    const unsigned char *ndof;
+    const double *axis;
+} grn_state_view;
+
+/** Fill a view of the simulation's state. @return GRN_OK or GRN_EINVAL */
+GRN_API int grn_sim_state_view(const grn_sim *sim, grn_state_view *view);
+
 /**
  * Number of degrees of freedom the last step stepped: all of them unless
  * grains sleep (grn_sim_options::sleep), else those awake then; all of
