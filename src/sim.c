@@ -1273,6 +1273,26 @@ static int finish_call(grn_sim *s, int rc)
     return rc == GRN_OK ? check_state(s, 1) : rc;
 }
 
+int grn__sim_begin(grn_sim *s) { return ensure_ready(s); }
+
+int grn__sim_step_once(grn_sim *s, double h) { return step_once(s, h); }
+
+int grn__sim_end(grn_sim *s, int rc) { return finish_call(s, rc); }
+
+int grn__sim_accel_now(grn_sim *s, double *a)
+{
+    const double *last = s->last_a;
+    memset(a, 0, s->n_dof * sizeof(double));
+    const int rc = sim_accel(s, s->t, s->q, s->v, a);
+    s->last_a = last;
+    for (size_t k = 0; k < s->n_kin_dofs; k++)
+        a[s->kin_dofs[k]] = 0.0;
+    if (s->sleeping)
+        for (size_t d = 0; d < s->n_dof; d++)
+            a[d] = s->asleep[d] ? 0.0 : a[d];
+    return rc;
+}
+
 int grn_sim_step(grn_sim *s, unsigned long long n)
 {
     if (!s)

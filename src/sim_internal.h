@@ -306,6 +306,18 @@ int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
                           void *ctx, size_t stride);
 void grn__sim_remove_observer(grn_sim *sim, const void *ctx);
 
+/* Stepping for modules of the core (events.c): set up for the current
+ * state (GRN_OK or a status with the message set), one step of h, and the
+ * end of a stepping call (sleeping grains brought up to date, checks). */
+int grn__sim_begin(grn_sim *sim);
+int grn__sim_step_once(grn_sim *sim, double h);
+int grn__sim_end(grn_sim *sim, int rc);
+
+/* Accelerations at the current state into a (n_dof): 0 for the dofs of
+ * sleeping and kinematic grains. Leaves the force kernel's own record of
+ * its last evaluation as it was. GRN_OK or a driver's failure. */
+int grn__sim_accel_now(grn_sim *sim, double *a);
+
 /* Mark the simulation unstable, with a message naming the step and the first
  * grain whose state is not finite (if any). Returns GRN_EUNSTABLE. */
 int grn__sim_fail_unstable(grn_sim *sim, const char *why);

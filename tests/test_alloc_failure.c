@@ -159,6 +159,22 @@ static int chain_scenario(void)
         rc = grn_probe_grains_energy(sim, 3, grains, &e);
     if (rc == GRN_OK)
         rc = grn_probe_energy(sim, &e, NULL);
+    if (rc == GRN_OK) {
+        /* an event search: its scratch, the region energy it reads */
+        grn_event ev[2] = {GRN_EVENT_INIT, GRN_EVENT_INIT};
+        ev[0].kind = GRN_EVENT_SPEED_MAX;
+        ev[0].index = 5;
+        ev[1].kind = GRN_EVENT_REGION_ENERGY;
+        ev[1].index = region;
+        ev[1].level = 2.0 * e;
+        ev[1].direction = 1;
+        grn_event_hit hit;
+        double t, dt;
+        grn_sim_time(sim, &t);
+        grn_sim_dt(sim, &dt);
+        rc = grn_sim_advance_to_event(sim, 2, ev, t + 5.0 * dt, &hit);
+        rc = rc == GRN_ENOEVENT ? GRN_OK : rc;
+    }
     grn_sim_destroy(sim);
     grn_network_destroy(net);
     return rc;

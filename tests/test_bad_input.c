@@ -1530,6 +1530,38 @@ static int valid_sim(fixture *fx)
     X(M, advance_inf, "grn_sim_advance_to: t_end +inf", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, INFINITY);) \
     X(M, advance_past, "grn_sim_advance_to: t_end before the current time", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, 1e-10);) \
     X(M, advance_neg, "grn_sim_advance_to: t_end -1", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, -1.0);) \
+    X(M, event_null, "grn_sim_advance_to_event: sim NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_event ev = GRN_EVENT_INIT; grn_event_hit hit; return grn_sim_advance_to_event(NULL, 1, &ev, 1.0, &hit);) \
+    X(M, event_none, "grn_sim_advance_to_event: no events", GRN_EINVAL, ERR_SIM, \
+      grn_event_hit hit; return grn_sim_advance_to_event(fx->sim, 0, NULL, 1.0, &hit);) \
+    X(M, event_hit_null, "grn_sim_advance_to_event: hit NULL", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, NULL);) \
+    X(M, event_size, "grn_sim_advance_to_event: struct_size of a newer library", GRN_EVERSION, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.struct_size += 8; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_kind, "grn_sim_advance_to_event: kind 99", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = (grn_event_kind)99; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_user_no_fn, "grn_sim_advance_to_event: user event without its function", GRN_EINVAL, ERR_SIM, \
+      const grn_event ev = GRN_EVENT_INIT; grn_event_hit hit; return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_grain_range, "grn_sim_advance_to_event: speed maximum of grain 6", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; ev.index = CHAIN_N; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_contact_range, "grn_sim_advance_to_event: contact 5 of 5 closing", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_CONTACT_CLOSES; ev.index = CHAIN_N - 1; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_region_range, "grn_sim_advance_to_event: region 1 of 1", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.index = 1; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_level_nan, "grn_sim_advance_to_event: level NaN", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.level = NAN; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_direction, "grn_sim_advance_to_event: direction 2", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.direction = 2; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_past, "grn_sim_advance_to_event: t_limit before the current time", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1e-10, &hit);) \
     X(M, peak_null, "grn_sim_advance_to_peak: sim NULL", GRN_EINVAL, ERR_NONE, \
       return grn_sim_advance_to_peak(NULL, 0, 1e-3, &fx->out.d[0], &fx->out.d[1]);) \
     X(M, peak_range, "grn_sim_advance_to_peak: g = 6", GRN_ERANGE, ERR_SIM, \

@@ -296,6 +296,74 @@ typedef struct grn_state_view {
 /** Fill a view of the simulation's state. @return GRN_OK or GRN_EINVAL */
 GRN_API int grn_sim_state_view(const grn_sim *sim, grn_state_view *view);
 
+/** What an event watches (grn_event). */
+typedef enum grn_event_kind {
+    /** grain `index`'s speed passes a maximum above `level` m/s: d|v|/dt
+     *  goes from positive to negative */
+    GRN_EVENT_SPEED_MAX = 0,
+    /** contact `index` closes: its overlap (grn_sim_contact()) rises
+     *  through 0 */
+    GRN_EVENT_CONTACT_CLOSES = 1,
+    /** contact `index` opens: its overlap falls through 0 */
+    GRN_EVENT_CONTACT_OPENS = 2,
+    /** region `index`'s energy (grn_probe_region_energy()) crosses `level`
+     *  J, in `direction` */
+    GRN_EVENT_REGION_ENERGY = 3,
+    /** the user's g(ctx, sim) crosses 0 in `direction` */
+    GRN_EVENT_USER = 4
+} grn_event_kind;
+
+/**
+ * An event function: a smooth function of the state, read through the
+ * simulation's const calls (getters, state view, probes' energies). During
+ * the search the simulation shows the state interpolated at a trial time
+ * (grn_sim_time() reports that time).
+ */
+typedef double (*grn_event_fn)(void *ctx, const grn_sim *sim);
+
+/** An event to look for (grn_sim_advance_to_event()). */
+typedef struct grn_event {
+    size_t struct_size;  /**< sizeof(grn_event) */
+    grn_event_kind kind;
+    size_t index;        /**< grain, contact or region, by kind */
+    double level;        /**< REGION_ENERGY: J; SPEED_MAX: least speed, m/s */
+    int direction;       /**< REGION_ENERGY, USER: +1 rising, -1 falling, 0 either */
+    grn_event_fn g;      /**< USER: the function */
+    void *ctx;           /**< USER: its context */
+} grn_event;
+
+/** An event of no kind yet: set kind and what it needs. */
+#define GRN_EVENT_INIT {sizeof(grn_event), GRN_EVENT_USER, 0, 0.0, 0, NULL, NULL}
+
+/** Where an event was found. */
+typedef struct grn_event_hit {
+    size_t event;   /**< its index in the list searched */
+    double t;       /**< the located time, s */
+    double value;   /**< SPEED_MAX: the peak speed (m/s); REGION_ENERGY: the
+                         region's energy (J); CONTACT_*: the overlap (m); USER:
+                         g; each at t (about 0 or `level` but for the speed) */
+    double t_step[2]; /**< the step it lies in (t_step[1]: the time now) */
+} grn_event_hit;
+
+/**
+ * Step until the first of n events happens, and locate it between steps
+ * (as ARKODE's root finding does): between two steps the displacements
+ * are the quintic Hermite interpolant of q, v and a at both ends (error
+ * O(h^6)) and the velocities the cubic Hermite of v and a (O(h^4)), both
+ * exact for free flight and below the error of the methods' own steps;
+ * the event's function on that state is solved for its root by the
+ * Illinois method to 1e-13 of the step. The simulation stands at the end of the
+ * step in which the event lies (hit->t_step[1]); steps are of dt, the last
+ * shortened to land on t_limit. A search costs one force evaluation per
+ * step more and a copy of the state per step.
+ * @return GRN_OK, GRN_ENOEVENT (t_limit reached: the simulation is at
+ *         t_limit), GRN_EINVAL (NULL, no events, a bad event, t_limit not
+ *         after now), GRN_EVERSION (struct_size), GRN_ERANGE (index),
+ *         GRN_EUNSTABLE, GRN_ENOMEM
+ */
+GRN_API int grn_sim_advance_to_event(grn_sim *sim, size_t n, const grn_event *events,
+                                     double t_limit, grn_event_hit *hit);
+
 /**
  * Number of degrees of freedom the last step stepped: all of them unless
  * grains sleep (grn_sim_options::sleep), else those awake then; all of
