@@ -189,7 +189,8 @@ static int dopri5_step(void *ws, const grn_system *sys, grn_integrator_stats *st
 }
 
 static const grn_integrator_type dopri5_type = {
-    GRN_INTEGRATOR_TYPE_ABI, "dopri5", 5, GRN_INTEGRATOR_ADAPTIVE | GRN_INTEGRATOR_SPARSE,
+    GRN_INTEGRATOR_TYPE_ABI, "dopri5", 5,
+    GRN_INTEGRATOR_ADAPTIVE | GRN_INTEGRATOR_SPARSE | GRN_INTEGRATOR_END_STATE_EVAL,
     dopri5_workspace,        dopri5_init, dopri5_step, dopri5_set_tolerance, 7u,
     FAC_MAX, /* the growth at zero error */
 };

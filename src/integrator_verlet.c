@@ -72,7 +72,8 @@ static const grn_integrator_type verlet_type = {
     GRN_INTEGRATOR_TYPE_ABI,
     "verlet",
     2,
-    GRN_INTEGRATOR_SYMPLECTIC | GRN_INTEGRATOR_SYMMETRIC | GRN_INTEGRATOR_SPARSE,
+    GRN_INTEGRATOR_SYMPLECTIC | GRN_INTEGRATOR_SYMMETRIC | GRN_INTEGRATOR_SPARSE |
+        GRN_INTEGRATOR_END_STATE_EVAL,
     verlet_workspace,
     verlet_init,
     verlet_step,

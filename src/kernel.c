@@ -154,6 +154,20 @@ static void plan_runs(grn_sim *s, unsigned char *written)
     }
 }
 
+/* Whether every dissipative contact is evaluated by a loop that records
+ * its power (the axial run loops: record_power()); the planar runs and the
+ * general contacts do not. */
+static int powers_recordable(const grn_sim *s)
+{
+    for (size_t k = 0; k < s->n_runs; k++)
+        if (s->runs[k].stride != 1 && grn__law_dissipative(&s->laws[s->runs[k].law]))
+            return 0;
+    for (size_t k = 0; k < s->n_general; k++)
+        if (grn__law_dissipative(&s->laws[s->claw[s->general[k]]]))
+            return 0;
+    return 1;
+}
+
 int grn__kernel_plan(grn_sim *s)
 {
     size_t nc = s->n_contacts ? s->n_contacts : 1;
@@ -173,10 +187,23 @@ int grn__kernel_plan(grn_sim *s)
         if (!written[d])
             s->zero_dofs[s->n_zero_dofs++] = d;
     free(written);
+    s->power_recordable = powers_recordable(s);
     return rc;
 }
 
 /* ---- axial runs --------------------------------------------------------- */
+
+/* Record contact c's dissipated power p of this evaluation, for
+ * grn__kernel_power_recorded(): kept only when p != 0 (open contacts cost
+ * nothing later), without a branch (open and closed contacts alternate
+ * behind a wave). The slot written is at most the count of contacts seen
+ * so far, inside the array. */
+static GRN_ALWAYS_INLINE void record_power(grn_sim *s, size_t c, double p)
+{
+    s->rec_contacts[s->n_rec] = c;
+    s->rec_power[s->n_rec] = p;
+    s->n_rec += p != 0.0;
+}
 
 static void run_block_overlaps(const grn_sim *s, const grn__run *r, size_t b, size_t nb,
                                const double *restrict q, double *restrict z)
@@ -250,10 +277,12 @@ static double run_forces_damped(grn_sim *s, const grn__run *r, size_t lo, size_t
         size_t nb = min_size(GRN_BLOCK, hi - b);
         run_block_overlaps(s, r, b, nb, q, s->zbuf);
         run_block_rates(r, b, nb, v, s->rbuf);
-        law->type->eval_rate(law->params, nb, s->zbuf, s->rbuf, s->fbuf + 1, NULL, NULL, NULL);
+        law->type->eval_rate(law->params, nb, s->zbuf, s->rbuf, s->fbuf + 1, s->pbuf, NULL, NULL);
         s->fbuf[0] = carry;
         run_block_accel(s, r, b, nb, s->fbuf, a);
         carry = s->fbuf[nb];
+        for (size_t k = 0; k < nb; k++)
+            record_power(s, r->c0 + b + k, s->pbuf[k]);
     }
     return carry;
 }
@@ -282,8 +311,9 @@ static void damped_hertz_constants(const grn_force_law *law, double *k, double *
  * run_forces_hertz() below: a group of HERTZ_GROUP open contacts costs one
  * test (open contacts carry no force whatever their rate). Returns the force
  * of contact hi-1. */
-static GRN_ALWAYS_INLINE double damped_run_pass(int tsuji, const grn__run *r, double k, double c,
-                                                size_t lo, size_t hi, const double *restrict q,
+static GRN_ALWAYS_INLINE double damped_run_pass(int tsuji, grn_sim *s, const grn__run *r,
+                                                double k, double c, size_t lo, size_t hi,
+                                                const double *restrict q,
                                                 const double *restrict v, double *restrict a,
                                                 size_t *closed_groups)
 {
@@ -309,18 +339,19 @@ static GRN_ALWAYS_INLINE double damped_run_pass(int tsuji, const grn__run *r, do
         }
         closed++;
         for (size_t j = 0; j < HERTZ_GROUP; j++) {
-            const double f = damped_hertz_force(tsuji, k, c, open_below(z[j], zf),
-                                                vr[m + j] - vr[m + j + 1], &fe);
+            const double zdot = vr[m + j] - vr[m + j + 1];
+            const double f = damped_hertz_force(tsuji, k, c, open_below(z[j], zf), zdot, &fe);
             ar[m + j] = (f_behind - f) * im;
             f_behind = f;
+            record_power(s, r->c0 + m + j, (f - fe) * zdot);
         }
     }
     for (; m < hi; m++) {
-        const double z = z0 + qr[m] - qr[m + 1];
-        const double f =
-            damped_hertz_force(tsuji, k, c, open_below(z, zf), vr[m] - vr[m + 1], &fe);
+        const double z = z0 + qr[m] - qr[m + 1], zdot = vr[m] - vr[m + 1];
+        const double f = damped_hertz_force(tsuji, k, c, open_below(z, zf), zdot, &fe);
         ar[m] = (f_behind - f) * im;
         f_behind = f;
+        record_power(s, r->c0 + m, (f - fe) * zdot);
     }
     *closed_groups = closed;
     return f_behind;
@@ -328,16 +359,17 @@ static GRN_ALWAYS_INLINE double damped_run_pass(int tsuji, const grn__run *r, do
 
 /* damped_run_pass() for run r's law; records whether the run was mostly
  * closed, as for the Hertz law (CLOSED_SHARE). */
-static double run_forces_damped_hertz(grn__run *r, const grn_force_law *law, size_t lo,
-                                      size_t hi, const double *q, const double *v, double *a)
+static double run_forces_damped_hertz(grn_sim *s, grn__run *r, const grn_force_law *law,
+                                      size_t lo, size_t hi, const double *q, const double *v,
+                                      double *a)
 {
     double k, c, carry;
     size_t closed;
     damped_hertz_constants(law, &k, &c);
     if (law->type == grn_force_tsuji)
-        carry = damped_run_pass(1, r, k, c, lo, hi, q, v, a, &closed);
+        carry = damped_run_pass(1, s, r, k, c, lo, hi, q, v, a, &closed);
     else
-        carry = damped_run_pass(0, r, k, c, lo, hi, q, v, a, &closed);
+        carry = damped_run_pass(0, s, r, k, c, lo, hi, q, v, a, &closed);
     r->mostly_closed = (double)closed > CLOSED_SHARE * (double)((hi - lo) / HERTZ_GROUP);
     return carry;
 }
@@ -452,23 +484,26 @@ GRN_VECTOR_BODY double damped_closed_body(grn_sim *s, const grn__run *r, int tsu
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
         const size_t nb = min_size(GRN_BLOCK, hi - b);
         const double *restrict qb = qr + b, *restrict vb = vr + b;
+        double *restrict fe = s->pbuf, *restrict zdot = s->rbuf;
         if (tsuji) {
             for (size_t m = 0; m < nb; m++) {
-                double fe;
+                zdot[m] = vb[m] - vb[m + 1];
                 f[m + 1] = damped_hertz_force(1, k, c, open_below(z0 + qb[m] - qb[m + 1], zf),
-                                              vb[m] - vb[m + 1], &fe);
+                                              zdot[m], &fe[m]);
             }
         } else {
             for (size_t m = 0; m < nb; m++) {
-                double fe;
+                zdot[m] = vb[m] - vb[m + 1];
                 f[m + 1] = damped_hertz_force(0, k, c, open_below(z0 + qb[m] - qb[m + 1], zf),
-                                              vb[m] - vb[m + 1], &fe);
+                                              zdot[m], &fe[m]);
             }
         }
         f[0] = carry;
         double *restrict ab = ar + b;
         for (size_t m = 0; m < nb; m++)
             ab[m] = im * (f[m] - f[m + 1]);
+        for (size_t m = 0; m < nb; m++)
+            record_power(s, r->c0 + b + m, (f[m + 1] - fe[m]) * zdot[m]);
         carry = f[nb];
     }
     return carry;
@@ -532,7 +567,7 @@ static void interval_forces(grn_sim *s, grn__run *r, size_t lo, size_t hi, const
         damped_hertz_constants(law, &k, &c);
         carry = damped_closed(s, r, law->type == grn_force_tsuji, k, c, lo, hi, q, v, a);
     } else if (damped_hertz(law) && r->uniform)
-        carry = run_forces_damped_hertz(r, law, lo, hi, q, v, a);
+        carry = run_forces_damped_hertz(s, r, law, lo, hi, q, v, a);
     else if (grn__law_dissipative(law))
         carry = run_forces_damped(s, r, lo, hi, q, v, a);
     else
@@ -977,6 +1012,7 @@ void grn__kernel_accel(grn_sim *s, const double *q, const double *v, double *a)
 {
     s->last_a = a;
     s->evals++;
+    s->n_rec = 0;
     const int listed = s->sleeping && !s->ranges_dirty;
     const int cached = !s->sleeping || !s->ranges_dirty;
     const size_t parts = s->n_hubs_asleep == 0 ? 1 : listed ? s->n_awake_hubs : s->n_hubs;
@@ -1122,6 +1158,23 @@ static double general_list_power(grn_sim *s, const size_t *list, size_t n, const
             sum += general_power(s, list + g, nb, &s->laws[law], q, v, h);
         g += nb;
     }
+    return sum;
+}
+
+double grn__kernel_power_recorded(grn_sim *s, double h)
+{
+    for (size_t k = 0; k < s->n_hot; k++)
+        s->contact_dissipated[s->hot_contacts[k]] += 0.5 * s->hot_power[k] * h;
+    double sum = 0.0;
+    for (size_t k = 0; k < s->n_rec; k++) {
+        const size_t c = s->rec_contacts[k];
+        const double p = s->rec_power[k];
+        s->contact_dissipated[c] += 0.5 * p * h;
+        s->hot_contacts[k] = c;
+        s->hot_power[k] = p;
+        sum += p;
+    }
+    s->n_hot = s->n_rec;
     return sum;
 }
 

@@ -21,6 +21,11 @@ void grn__kernel_accel(grn_sim *sim, const double *q, const double *v, double *a
  * the step h just taken (h = 0 at the ledger's reference). */
 double grn__kernel_power(grn_sim *sim, const double *q, const double *v, double h);
 
+/* grn__kernel_power() from the powers the last force evaluation recorded
+ * (sim.h: power_recordable), for an integrator whose last evaluation is at
+ * the state it returns: the same trapezoidal accounting, no second pass. */
+double grn__kernel_power_recorded(grn_sim *sim, double h);
+
 /* Force magnitude of contact c at (q, v) and its direction n, the unit
  * normal from grain i to grain j (current in the planar model, at rest in
  * the axial one and for walls). */

@@ -160,7 +160,12 @@ static int setup_ledger(grn_sim *s)
     s->contact_dissipated = calloc(nc, sizeof(double));
     s->hot_power = malloc(nc * sizeof(double));
     s->hot_contacts = malloc(nc * sizeof(size_t));
-    return s->contact_dissipated && s->hot_power && s->hot_contacts ? GRN_OK : GRN_ENOMEM;
+    s->rec_power = malloc(nc * sizeof(double));
+    s->rec_contacts = malloc(nc * sizeof(size_t));
+    return s->contact_dissipated && s->hot_power && s->hot_contacts && s->rec_power &&
+                   s->rec_contacts
+               ? GRN_OK
+               : GRN_ENOMEM;
 }
 
 /* A method that needs a(q) alone cannot step damped contacts. */
@@ -484,7 +489,8 @@ void grn_sim_destroy(grn_sim *s)
                       s->hubs, s->hub_dofs, s->hub_general, s->hub_pins, s->active_runs,
                       s->awake_hubs, s->awake_junctions, s->run_iv, s->run_n_iv,
                       s->kinematic, s->wall, s->linear_contact, s->kin_dofs, s->kin_contacts,
-                      s->contact_dissipated, s->hot_power, s->hot_contacts};
+                      s->contact_dissipated, s->hot_power, s->hot_contacts,
+                      s->rec_power, s->rec_contacts};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(arrays[k]);
     free(s);
@@ -1104,7 +1110,10 @@ static int sim_accel(void *ctx, double t, const double *q, const double *v, doub
 static void account_step(grn_sim *s, double t0)
 {
     if (s->dissipative) {
-        const double p = grn__kernel_power(s, s->q, s->v, s->t - t0);
+        const double h = s->t - t0;
+        const double p = s->power_recordable && (s->itype->flags & GRN_INTEGRATOR_END_STATE_EVAL)
+                             ? grn__kernel_power_recorded(s, h)
+                             : grn__kernel_power(s, s->q, s->v, h);
         s->dissipated += 0.5 * (s->power + p) * (s->t - t0);
         s->power = p;
     }
@@ -1212,6 +1221,7 @@ static int integrate(grn_sim *s, double *t, double *dt)
         if (grn__sleep_ranges(s, &sys.n_ranges, &sys.ranges) != GRN_OK)
             return GRN_ENOMEM;
         if (sys.n_ranges == 0) {
+            s->n_rec = 0; /* no evaluation: every contact is open */
             *t += *dt;
             s->stats.steps++;
             if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE) {

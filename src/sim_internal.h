@@ -264,6 +264,14 @@ struct grn_sim {
      * each, allocated with dissipative laws) */
     double *contact_dissipated, *hot_power;
     size_t *hot_contacts, n_hot;
+    /* the dissipated powers of the last force evaluation, contact by
+     * contact (those with p != 0), when every dissipative contact is
+     * evaluated by a loop that records them (power_recordable, kernel.c):
+     * an integrator whose last evaluation is at its end state
+     * (GRN_INTEGRATOR_END_STATE_EVAL) then needs no power pass */
+    double *rec_power;
+    size_t *rec_contacts, n_rec;
+    int power_recordable;
 
     /* force-kernel scratch: overlaps, forces (fbuf[0] carries the force of
      * the previous block's last contact), contact normals (planar model) */

@@ -40,7 +40,12 @@ enum grn_integrator_flags {
     GRN_INTEGRATOR_SYMMETRIC = 1u << 1,  /**< time reversible */
     GRN_INTEGRATOR_ADAPTIVE = 1u << 2,   /**< chooses its own step size */
     GRN_INTEGRATOR_VELOCITY_FREE = 1u << 3, /**< needs a() independent of v */
-    GRN_INTEGRATOR_SPARSE = 1u << 4 /**< honours grn_system::ranges */
+    GRN_INTEGRATOR_SPARSE = 1u << 4, /**< honours grn_system::ranges */
+    /** the last force evaluation of a step is at the state the step
+     *  returns (positions exactly, velocities to the method's order): what
+     *  that evaluation found (the contacts' dissipated powers) describes the
+     *  end of the step, and the simulation need not evaluate it again */
+    GRN_INTEGRATOR_END_STATE_EVAL = 1u << 5
 };
 
 /**
