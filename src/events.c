@@ -212,7 +212,7 @@ static int locate(search *x, const grn_event *e, double g0, double g1, double *r
 static int take_end(search *x, double *q, double *v, double *a, double *g)
 {
     grn_sim *s = x->s;
-    if (s->sleeping)
+    if (s->sleep.sleeping)
         grn__sleep_sync(s);
     int rc = grn__sim_accel_now(s, a);
     if (rc != GRN_OK)

@@ -100,19 +100,19 @@ static void finish_run(const grn_sim *s, grn__run *r)
 static int sort_general_by_law(grn_sim *s)
 {
     size_t *count = calloc(s->n_laws + 1, sizeof *count);
-    size_t *sorted = malloc((s->n_general ? s->n_general : 1) * sizeof *sorted);
+    size_t *sorted = malloc((s->plan.n_general ? s->plan.n_general : 1) * sizeof *sorted);
     if (!count || !sorted) {
         free(count);
         free(sorted);
         return GRN_ENOMEM;
     }
-    for (size_t k = 0; k < s->n_general; k++)
-        count[s->claw[s->general[k]] + 1]++;
+    for (size_t k = 0; k < s->plan.n_general; k++)
+        count[s->claw[s->plan.general[k]] + 1]++;
     for (size_t l = 0; l < s->n_laws; l++)
         count[l + 1] += count[l];
-    for (size_t k = 0; k < s->n_general; k++)
-        sorted[count[s->claw[s->general[k]]]++] = s->general[k];
-    memcpy(s->general, sorted, s->n_general * sizeof *sorted);
+    for (size_t k = 0; k < s->plan.n_general; k++)
+        sorted[count[s->claw[s->plan.general[k]]]++] = s->plan.general[k];
+    memcpy(s->plan.general, sorted, s->plan.n_general * sizeof *sorted);
     free(count);
     free(sorted);
     return GRN_OK;
@@ -124,7 +124,7 @@ static void plan_runs(grn_sim *s, unsigned char *written)
     grn__run *cur = NULL;
     for (size_t c = 0; c < s->n_contacts; c++) {
         if (!qualifies_for_run(s, c)) {
-            s->general[s->n_general++] = c;
+            s->plan.general[s->plan.n_general++] = c;
             cur = NULL;
             continue;
         }
@@ -132,7 +132,7 @@ static void plan_runs(grn_sim *s, unsigned char *written)
             cur->count++;
             continue;
         }
-        cur = &s->runs[s->n_runs++];
+        cur = &s->plan.runs[s->plan.n_runs++];
         memset(cur, 0, sizeof *cur);
         cur->d0 = s->dof0[s->ci[c]];
         cur->stride = stride;
@@ -140,8 +140,8 @@ static void plan_runs(grn_sim *s, unsigned char *written)
         cur->count = 1;
         cur->law = s->claw[c];
     }
-    for (size_t r = 0; r < s->n_runs; r++) {
-        grn__run *run = &s->runs[r];
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        grn__run *run = &s->plan.runs[r];
         const size_t last = run->d0 + stride * run->count;
         finish_run(s, run);
         run->win[0] = (grn__window){0, run->count};
@@ -159,11 +159,11 @@ static void plan_runs(grn_sim *s, unsigned char *written)
  * general contacts do not. */
 static int powers_recordable(const grn_sim *s)
 {
-    for (size_t k = 0; k < s->n_runs; k++)
-        if (s->runs[k].stride != 1 && grn__law_dissipative(&s->laws[s->runs[k].law]))
+    for (size_t k = 0; k < s->plan.n_runs; k++)
+        if (s->plan.runs[k].stride != 1 && grn__law_dissipative(&s->laws[s->plan.runs[k].law]))
             return 0;
-    for (size_t k = 0; k < s->n_general; k++)
-        if (grn__law_dissipative(&s->laws[s->claw[s->general[k]]]))
+    for (size_t k = 0; k < s->plan.n_general; k++)
+        if (grn__law_dissipative(&s->laws[s->claw[s->plan.general[k]]]))
             return 0;
     return 1;
 }
@@ -171,23 +171,23 @@ static int powers_recordable(const grn_sim *s)
 int grn__kernel_plan(grn_sim *s)
 {
     size_t nc = s->n_contacts ? s->n_contacts : 1;
-    s->runs = malloc(nc * sizeof *s->runs);
-    s->general = malloc(nc * sizeof *s->general);
-    s->zero_dofs = malloc(s->n_dof * sizeof *s->zero_dofs);
+    s->plan.runs = malloc(nc * sizeof *s->plan.runs);
+    s->plan.general = malloc(nc * sizeof *s->plan.general);
+    s->plan.zero_dofs = malloc(s->n_dof * sizeof *s->plan.zero_dofs);
     unsigned char *written = calloc(s->n_dof, 1);
-    if (!s->runs || !s->general || !s->zero_dofs || !written) {
+    if (!s->plan.runs || !s->plan.general || !s->plan.zero_dofs || !written) {
         free(written);
         return GRN_ENOMEM;
     }
-    s->n_runs = s->n_general = s->n_zero_dofs = 0;
-    s->vector_doubles = grn__vector_doubles();
+    s->plan.n_runs = s->plan.n_general = s->plan.n_zero_dofs = 0;
+    s->plan.vector_doubles = grn__vector_doubles();
     plan_runs(s, written);
     int rc = sort_general_by_law(s);
     for (size_t d = 0; d < s->n_dof; d++)
         if (!written[d])
-            s->zero_dofs[s->n_zero_dofs++] = d;
+            s->plan.zero_dofs[s->plan.n_zero_dofs++] = d;
     free(written);
-    s->power_recordable = powers_recordable(s);
+    s->ledger.power_recordable = powers_recordable(s);
     return rc;
 }
 
@@ -200,9 +200,9 @@ int grn__kernel_plan(grn_sim *s)
  * so far, inside the array. */
 static GRN_ALWAYS_INLINE void record_power(grn_sim *s, size_t c, double p)
 {
-    s->rec_contacts[s->n_rec] = c;
-    s->rec_power[s->n_rec] = p;
-    s->n_rec += p != 0.0;
+    s->ledger.rec_contacts[s->ledger.n_rec] = c;
+    s->ledger.rec_power[s->ledger.n_rec] = p;
+    s->ledger.n_rec += p != 0.0;
 }
 
 static void run_block_overlaps(const grn_sim *s, const grn__run *r, size_t b, size_t nb,
@@ -248,11 +248,11 @@ static double run_forces_batched(grn_sim *s, const grn__run *r, size_t lo, size_
     double carry = 0.0;
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
         size_t nb = min_size(GRN_BLOCK, hi - b);
-        run_block_overlaps(s, r, b, nb, q, s->zbuf);
-        law->type->eval(law->params, nb, s->zbuf, s->fbuf + 1, NULL, NULL);
-        s->fbuf[0] = carry;
-        run_block_accel(s, r, b, nb, s->fbuf, a);
-        carry = s->fbuf[nb];
+        run_block_overlaps(s, r, b, nb, q, s->plan.zbuf);
+        law->type->eval(law->params, nb, s->plan.zbuf, s->plan.fbuf + 1, NULL, NULL);
+        s->plan.fbuf[0] = carry;
+        run_block_accel(s, r, b, nb, s->plan.fbuf, a);
+        carry = s->plan.fbuf[nb];
     }
     return carry;
 }
@@ -275,14 +275,14 @@ static double run_forces_damped(grn_sim *s, const grn__run *r, size_t lo, size_t
     double carry = 0.0;
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
         size_t nb = min_size(GRN_BLOCK, hi - b);
-        run_block_overlaps(s, r, b, nb, q, s->zbuf);
-        run_block_rates(r, b, nb, v, s->rbuf);
-        law->type->eval_rate(law->params, nb, s->zbuf, s->rbuf, s->fbuf + 1, s->pbuf, NULL, NULL);
-        s->fbuf[0] = carry;
-        run_block_accel(s, r, b, nb, s->fbuf, a);
-        carry = s->fbuf[nb];
+        run_block_overlaps(s, r, b, nb, q, s->plan.zbuf);
+        run_block_rates(r, b, nb, v, s->plan.rbuf);
+        law->type->eval_rate(law->params, nb, s->plan.zbuf, s->plan.rbuf, s->plan.fbuf + 1, s->plan.pbuf, NULL, NULL);
+        s->plan.fbuf[0] = carry;
+        run_block_accel(s, r, b, nb, s->plan.fbuf, a);
+        carry = s->plan.fbuf[nb];
         for (size_t k = 0; k < nb; k++)
-            record_power(s, r->c0 + b + k, s->pbuf[k]);
+            record_power(s, r->c0 + b + k, s->plan.pbuf[k]);
     }
     return carry;
 }
@@ -442,7 +442,7 @@ GRN_VECTOR_BODY double run_forces_hertz_closed_body(grn_sim *s, const grn__run *
 {
     const double *restrict qr = q + r->d0;
     double *restrict ar = a + r->d0;
-    double *restrict f = s->fbuf;
+    double *restrict f = s->plan.fbuf;
     const double z0 = r->z0, im = r->im, zf = r->z_open;
     double carry = 0.0;
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
@@ -478,13 +478,13 @@ GRN_VECTOR_BODY double damped_closed_body(grn_sim *s, const grn__run *r, int tsu
 {
     const double *restrict qr = q + r->d0, *restrict vr = v + r->d0;
     double *restrict ar = a + r->d0;
-    double *restrict f = s->fbuf;
+    double *restrict f = s->plan.fbuf;
     const double z0 = r->z0, im = r->im, zf = r->z_open;
     double carry = 0.0;
     for (size_t b = lo; b < hi; b += GRN_BLOCK) {
         const size_t nb = min_size(GRN_BLOCK, hi - b);
         const double *restrict qb = qr + b, *restrict vb = vr + b;
-        double *restrict fe = s->pbuf, *restrict zdot = s->rbuf;
+        double *restrict fe = s->plan.pbuf, *restrict zdot = s->plan.rbuf;
         if (tsuji) {
             for (size_t m = 0; m < nb; m++) {
                 zdot[m] = vb[m] - vb[m + 1];
@@ -523,8 +523,8 @@ static int two_pass_hertz(const grn_sim *s, const grn__run *r, size_t lo, size_t
 {
     if (hi - lo < CLOSED_LOOP_MIN)
         return 0;
-    return s->sleeping || s->vector_doubles >= 8 ||
-           (r->mostly_closed && s->evals % REGROUP_EVERY != 0);
+    return s->sleep.sleeping || s->plan.vector_doubles >= 8 ||
+           (r->mostly_closed && s->plan.evals % REGROUP_EVERY != 0);
 }
 
 /* Whether a damped Hertz law on contacts lo .. hi-1 of axial run r takes
@@ -535,7 +535,7 @@ static int two_pass_damped(const grn_sim *s, const grn__run *r, size_t lo, size_
 {
     if (hi - lo < CLOSED_LOOP_MIN)
         return 0;
-    return s->sleeping || (r->mostly_closed && s->evals % REGROUP_EVERY != 0);
+    return s->sleep.sleeping || (r->mostly_closed && s->plan.evals % REGROUP_EVERY != 0);
 }
 
 /* Accelerations of the run's awake dofs lo .. hi (an interval of
@@ -711,14 +711,14 @@ static void planar_block_state(grn_sim *s, const grn__run *r, size_t b, size_t n
         grn__planar_rest(s, r, m, &sx, &sy, &L);
         const double ux = qr[2 * m + 2] - qr[2 * m], uy = qr[2 * m + 3] - qr[2 * m + 1];
         const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
-        s->nbuf[2 * k] = dx / D;
-        s->nbuf[2 * k + 1] = dy / D;
-        s->zbuf[k] = open_below(
+        s->plan.nbuf[2 * k] = dx / D;
+        s->plan.nbuf[2 * k + 1] = dy / D;
+        s->plan.zbuf[k] = open_below(
             s->z0[r->c0 + m] - grn__stretch_numerator(sx, sy, ux, uy) / (D + L), r->z_open);
         if (v) {
             const double *vr = v + r->d0;
-            s->rbuf[k] = -(s->nbuf[2 * k] * (vr[2 * m + 2] - vr[2 * m]) +
-                           s->nbuf[2 * k + 1] * (vr[2 * m + 3] - vr[2 * m + 1]));
+            s->plan.rbuf[k] = -(s->plan.nbuf[2 * k] * (vr[2 * m + 2] - vr[2 * m]) +
+                           s->plan.nbuf[2 * k + 1] * (vr[2 * m + 3] - vr[2 * m + 1]));
         }
     }
 }
@@ -738,13 +738,13 @@ static void planar_run_batched(grn_sim *s, const grn__run *r, size_t lo, size_t 
         size_t nb = min_size(GRN_BLOCK, hi - b);
         planar_block_state(s, r, b, nb, q, v);
         if (v)
-            law->type->eval_rate(law->params, nb, s->zbuf, s->rbuf, s->fbuf, NULL, NULL, NULL);
+            law->type->eval_rate(law->params, nb, s->plan.zbuf, s->plan.rbuf, s->plan.fbuf, NULL, NULL, NULL);
         else
-            law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
+            law->type->eval(law->params, nb, s->plan.zbuf, s->plan.fbuf, NULL, NULL);
         for (size_t k = 0; k < nb; k++) {
             const size_t m = b + k;
-            f[0] = s->fbuf[k] * s->nbuf[2 * k];
-            f[1] = s->fbuf[k] * s->nbuf[2 * k + 1];
+            f[0] = s->plan.fbuf[k] * s->plan.nbuf[2 * k];
+            f[1] = s->plan.fbuf[k] * s->plan.nbuf[2 * k + 1];
             ar[2 * m] = (behind[0] - f[0]) * imr[2 * m];
             ar[2 * m + 1] = (behind[1] - f[1]) * imr[2 * m + 1];
             behind[0] = f[0];
@@ -766,7 +766,7 @@ static int planar_two_pass(const grn_sim *s, size_t lo, size_t hi)
 {
     if (hi - lo < CLOSED_LOOP_MIN)
         return 0;
-    return s->sleeping || s->vector_doubles >= 4;
+    return s->sleep.sleeping || s->plan.vector_doubles >= 4;
 }
 
 /* Accelerations of the awake grains lo .. hi of a planar run (as
@@ -805,10 +805,10 @@ static void planar_interval_forces(grn_sim *s, const grn__run *r, size_t lo, siz
 static void run_forces(grn_sim *s, size_t run, int cached, const double *q, const double *v,
                        double *a)
 {
-    grn__run *r = &s->runs[run];
+    grn__run *r = &s->plan.runs[run];
     size_t own[2 * GRN_RUN_INTERVALS];
-    const size_t *iv = cached ? s->run_iv + 2 * GRN_RUN_INTERVALS * run : own;
-    const size_t n = cached ? s->run_n_iv[run] : grn__run_intervals(r, own);
+    const size_t *iv = cached ? s->sleep.run_iv + 2 * GRN_RUN_INTERVALS * run : own;
+    const size_t n = cached ? s->sleep.run_n_iv[run] : grn__run_intervals(r, own);
     for (size_t k = 0; k < n; k++) {
         if (r->stride == 2)
             planar_interval_forces(s, r, iv[2 * k], iv[2 * k + 1], q, v, a);
@@ -888,16 +888,16 @@ static void axial_block(grn_sim *s, const size_t *list, size_t nb, const grn_for
         return;
     }
     for (size_t k = 0; k < nb; k++)
-        s->zbuf[k] = open_below(axial_overlap(s, list[k], q), s->z_open[list[k]]);
+        s->plan.zbuf[k] = open_below(axial_overlap(s, list[k], q), s->z_open[list[k]]);
     if (grn__law_dissipative(law)) {
         for (size_t k = 0; k < nb; k++)
-            s->rbuf[k] = axial_rate(s, list[k], v);
-        law->type->eval_rate(law->params, nb, s->zbuf, s->rbuf, s->fbuf, NULL, NULL, NULL);
+            s->plan.rbuf[k] = axial_rate(s, list[k], v);
+        law->type->eval_rate(law->params, nb, s->plan.zbuf, s->plan.rbuf, s->plan.fbuf, NULL, NULL, NULL);
     } else
-        law->type->eval(law->params, nb, s->zbuf, s->fbuf, NULL, NULL);
+        law->type->eval(law->params, nb, s->plan.zbuf, s->plan.fbuf, NULL, NULL);
     for (size_t k = 0; k < nb; k++)
-        if (s->fbuf[k] != 0.0)
-            axial_scatter(s, list[k], s->fbuf[k], a);
+        if (s->plan.fbuf[k] != 0.0)
+            axial_scatter(s, list[k], s->plan.fbuf[k], a);
 }
 
 /*
@@ -925,9 +925,9 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
         if (s->z0[c] == 0.0 && num >= 0.0)
             continue;
         const double dx = sx + ux, dy = sy + uy, D = sqrt(dx * dx + dy * dy);
-        s->nbuf[2 * m] = dx / D;
-        s->nbuf[2 * m + 1] = dy / D;
-        s->zbuf[m] = open_below(s->z0[c] - num / (D + L), s->z_open[c]);
+        s->plan.nbuf[2 * m] = dx / D;
+        s->plan.nbuf[2 * m + 1] = dy / D;
+        s->plan.zbuf[m] = open_below(s->z0[c] - num / (D + L), s->z_open[c]);
         closed[m++] = c;
     }
     if (m == 0)
@@ -935,20 +935,20 @@ static void planar_block(grn_sim *s, const size_t *list, size_t nb, const grn_fo
     if (law->type == grn_force_hertz) {
         const double k = law->params[0];
         for (size_t c = 0; c < m; c++) {
-            const double z = s->zbuf[c];
+            const double z = s->plan.zbuf[c];
             if (z > 0.0)
-                planar_scatter(s, closed[c], k * z * sqrt(z), s->nbuf + 2 * c, a);
+                planar_scatter(s, closed[c], k * z * sqrt(z), s->plan.nbuf + 2 * c, a);
         }
         return;
     }
     if (grn__law_dissipative(law)) {
         for (size_t k = 0; k < m; k++)
-            s->rbuf[k] = planar_rate(s, closed[k], s->nbuf + 2 * k, v);
-        law->type->eval_rate(law->params, m, s->zbuf, s->rbuf, s->fbuf, NULL, NULL, NULL);
+            s->plan.rbuf[k] = planar_rate(s, closed[k], s->plan.nbuf + 2 * k, v);
+        law->type->eval_rate(law->params, m, s->plan.zbuf, s->plan.rbuf, s->plan.fbuf, NULL, NULL, NULL);
     } else
-        law->type->eval(law->params, m, s->zbuf, s->fbuf, NULL, NULL);
+        law->type->eval(law->params, m, s->plan.zbuf, s->plan.fbuf, NULL, NULL);
     for (size_t k = 0; k < m; k++)
-        planar_scatter(s, closed[k], s->fbuf[k], s->nbuf + 2 * k, a);
+        planar_scatter(s, closed[k], s->plan.fbuf[k], s->plan.nbuf + 2 * k, a);
 }
 
 /* One block of general contacts list[0 .. nb-1], all of one law. */
@@ -988,14 +988,14 @@ static void clear_dofs(const size_t *dofs, size_t n, double *a)
 static void hub_part(const grn_sim *s, int listed, size_t k, const size_t **dofs, size_t *n_dofs,
                      const size_t **general, size_t *n_general)
 {
-    if (s->n_hubs_asleep == 0) {
-        *dofs = s->zero_dofs, *n_dofs = s->n_zero_dofs;
-        *general = s->general, *n_general = s->n_general;
+    if (s->sleep.n_hubs_asleep == 0) {
+        *dofs = s->plan.zero_dofs, *n_dofs = s->plan.n_zero_dofs;
+        *general = s->plan.general, *n_general = s->plan.n_general;
         return;
     }
-    const grn__hub *hub = &s->hubs[listed ? s->awake_hubs[k] : k];
-    *dofs = s->hub_dofs + hub->dof0, *n_dofs = hub->awake ? hub->n_dofs : 0;
-    *general = s->hub_general + hub->gen0, *n_general = hub->awake ? hub->n_general : 0;
+    const grn__hub *hub = &s->sleep.hubs[listed ? s->sleep.awake_hubs[k] : k];
+    *dofs = s->sleep.hub_dofs + hub->dof0, *n_dofs = hub->awake ? hub->n_dofs : 0;
+    *general = s->sleep.hub_general + hub->gen0, *n_general = hub->awake ? hub->n_general : 0;
 }
 
 /* Fixed grains and walls do not accelerate (the kernel gave them the forces
@@ -1010,13 +1010,13 @@ static void kinematic_accel(grn_sim *s, double *a)
  * runs with an awake grain and the awake hubs are looked at. */
 void grn__kernel_accel(grn_sim *s, const double *q, const double *v, double *a)
 {
-    s->last_a = a;
-    s->evals++;
-    s->n_rec = 0;
-    const int listed = s->sleeping && !s->ranges_dirty;
-    const int cached = !s->sleeping || !s->ranges_dirty;
-    const size_t parts = s->n_hubs_asleep == 0 ? 1 : listed ? s->n_awake_hubs : s->n_hubs;
-    const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
+    s->plan.last_a = a;
+    s->plan.evals++;
+    s->ledger.n_rec = 0;
+    const int listed = s->sleep.sleeping && !s->sleep.ranges_dirty;
+    const int cached = !s->sleep.sleeping || !s->sleep.ranges_dirty;
+    const size_t parts = s->sleep.n_hubs_asleep == 0 ? 1 : listed ? s->sleep.n_awake_hubs : s->sleep.n_hubs;
+    const size_t n_runs = listed ? s->sleep.n_active_runs : s->plan.n_runs;
     const size_t *dofs, *general;
     size_t n_dofs, n_general;
     for (size_t k = 0; k < parts; k++) {
@@ -1024,7 +1024,7 @@ void grn__kernel_accel(grn_sim *s, const double *q, const double *v, double *a)
         clear_dofs(dofs, n_dofs, a);
     }
     for (size_t k = 0; k < n_runs; k++)
-        run_forces(s, listed ? s->active_runs[k] : k, cached, q, v, a);
+        run_forces(s, listed ? s->sleep.active_runs[k] : k, cached, q, v, a);
     for (size_t k = 0; k < parts; k++) {
         hub_part(s, listed, k, &dofs, &n_dofs, &general, &n_general);
         general_forces(s, general, n_general, q, v, a);
@@ -1042,22 +1042,22 @@ static GRN_ALWAYS_INLINE void account_contact(grn_sim *s, size_t c, double p, do
 {
     if (p == 0.0)
         return;
-    s->contact_dissipated[c] += 0.5 * p * h;
-    s->hot_contacts[s->n_hot] = c;
-    s->hot_power[s->n_hot++] = p;
+    s->ledger.contact_dissipated[c] += 0.5 * p * h;
+    s->ledger.hot_contacts[s->ledger.n_hot] = c;
+    s->ledger.hot_power[s->ledger.n_hot++] = p;
 }
 
-/* The dissipated powers of law `law` over the overlaps s->zbuf and rates
- * s->rbuf of n contacts, contact k being c0 + k (list NULL) or list[k],
+/* The dissipated powers of law `law` over the overlaps s->plan.zbuf and rates
+ * s->plan.rbuf of n contacts, contact k being c0 + k (list NULL) or list[k],
  * into their ledger entries (account_contact()); returns the sum. */
 static double block_power(grn_sim *s, const grn_force_law *law, size_t n, size_t c0,
                           const size_t *list, double h)
 {
-    law->type->eval_rate(law->params, n, s->zbuf, s->rbuf, NULL, s->pbuf, NULL, NULL);
+    law->type->eval_rate(law->params, n, s->plan.zbuf, s->plan.rbuf, NULL, s->plan.pbuf, NULL, NULL);
     double sum = 0.0;
     for (size_t k = 0; k < n; k++) {
-        account_contact(s, list ? list[k] : c0 + k, s->pbuf[k], h);
-        sum += s->pbuf[k];
+        account_contact(s, list ? list[k] : c0 + k, s->plan.pbuf[k], h);
+        sum += s->plan.pbuf[k];
     }
     return sum;
 }
@@ -1118,8 +1118,8 @@ static double run_power(grn_sim *s, const grn__run *r, size_t lo, size_t hi, con
         if (r->stride == 2) {
             planar_block_state(s, r, b, nb, q, v);
         } else {
-            run_block_overlaps(s, r, b, nb, q, s->zbuf);
-            run_block_rates(r, b, nb, v, s->rbuf);
+            run_block_overlaps(s, r, b, nb, q, s->plan.zbuf);
+            run_block_rates(r, b, nb, v, s->plan.rbuf);
         }
         sum += block_power(s, law, nb, r->c0 + b, NULL, h);
     }
@@ -1134,11 +1134,11 @@ static double general_power(grn_sim *s, const size_t *list, size_t nb, const grn
         const size_t c = list[k];
         if (s->model == GRN_MODEL_PLANAR && !s->linear_contact[c]) {
             double n[2];
-            s->zbuf[k] = open_below(planar_overlap(s, c, q, n), s->z_open[c]);
-            s->rbuf[k] = planar_rate(s, c, n, v);
+            s->plan.zbuf[k] = open_below(planar_overlap(s, c, q, n), s->z_open[c]);
+            s->plan.rbuf[k] = planar_rate(s, c, n, v);
         } else {
-            s->zbuf[k] = open_below(axial_overlap(s, c, q), s->z_open[c]);
-            s->rbuf[k] = axial_rate(s, c, v);
+            s->plan.zbuf[k] = open_below(axial_overlap(s, c, q), s->z_open[c]);
+            s->plan.rbuf[k] = axial_rate(s, c, v);
         }
     }
     return block_power(s, law, nb, 0, list, h);
@@ -1163,18 +1163,18 @@ static double general_list_power(grn_sim *s, const size_t *list, size_t n, const
 
 double grn__kernel_power_recorded(grn_sim *s, double h)
 {
-    for (size_t k = 0; k < s->n_hot; k++)
-        s->contact_dissipated[s->hot_contacts[k]] += 0.5 * s->hot_power[k] * h;
+    for (size_t k = 0; k < s->ledger.n_hot; k++)
+        s->ledger.contact_dissipated[s->ledger.hot_contacts[k]] += 0.5 * s->ledger.hot_power[k] * h;
     double sum = 0.0;
-    for (size_t k = 0; k < s->n_rec; k++) {
-        const size_t c = s->rec_contacts[k];
-        const double p = s->rec_power[k];
-        s->contact_dissipated[c] += 0.5 * p * h;
-        s->hot_contacts[k] = c;
-        s->hot_power[k] = p;
-        sum += p;
+    for (size_t k = 0; k < s->ledger.n_rec; k++) {
+        const size_t c = s->ledger.rec_contacts[k];
+        const double p_end = s->ledger.rec_power[k];
+        s->ledger.contact_dissipated[c] += 0.5 * p_end * h;
+        s->ledger.hot_contacts[k] = c;
+        s->ledger.hot_power[k] = p_end;
+        sum += p_end;
     }
-    s->n_hot = s->n_rec;
+    s->ledger.n_hot = s->ledger.n_rec;
     return sum;
 }
 
@@ -1185,22 +1185,22 @@ double grn__kernel_power_recorded(grn_sim *s, double h)
  * anew. */
 double grn__kernel_power(grn_sim *s, const double *q, const double *v, double h)
 {
-    for (size_t k = 0; k < s->n_hot; k++)
-        s->contact_dissipated[s->hot_contacts[k]] += 0.5 * s->hot_power[k] * h;
-    s->n_hot = 0;
-    const int listed = s->sleeping && !s->ranges_dirty;
-    const int cached = !s->sleeping || !s->ranges_dirty;
-    const size_t parts = s->n_hubs_asleep == 0 ? 1 : listed ? s->n_awake_hubs : s->n_hubs;
-    const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
+    for (size_t k = 0; k < s->ledger.n_hot; k++)
+        s->ledger.contact_dissipated[s->ledger.hot_contacts[k]] += 0.5 * s->ledger.hot_power[k] * h;
+    s->ledger.n_hot = 0;
+    const int listed = s->sleep.sleeping && !s->sleep.ranges_dirty;
+    const int cached = !s->sleep.sleeping || !s->sleep.ranges_dirty;
+    const size_t parts = s->sleep.n_hubs_asleep == 0 ? 1 : listed ? s->sleep.n_awake_hubs : s->sleep.n_hubs;
+    const size_t n_runs = listed ? s->sleep.n_active_runs : s->plan.n_runs;
     double sum = 0.0;
     for (size_t k = 0; k < n_runs; k++) {
-        const size_t run = listed ? s->active_runs[k] : k;
-        grn__run *r = &s->runs[run];
+        const size_t run = listed ? s->sleep.active_runs[k] : k;
+        grn__run *r = &s->plan.runs[run];
         if (!grn__law_dissipative(&s->laws[r->law]))
             continue;
         size_t own[2 * GRN_RUN_INTERVALS];
-        const size_t *iv = cached ? s->run_iv + 2 * GRN_RUN_INTERVALS * run : own;
-        const size_t n = cached ? s->run_n_iv[run] : grn__run_intervals(r, own);
+        const size_t *iv = cached ? s->sleep.run_iv + 2 * GRN_RUN_INTERVALS * run : own;
+        const size_t n = cached ? s->sleep.run_n_iv[run] : grn__run_intervals(r, own);
         for (size_t m = 0; m < n; m++)
             sum += run_power(s, r, iv[2 * m], iv[2 * m + 1], q, v, h);
     }

@@ -9,23 +9,23 @@
 int grn__loads_setup(grn_sim *s)
 {
     const size_t nd = s->n_dof ? s->n_dof : 1, ng = s->n_grains ? s->n_grains : 1;
-    s->restless = calloc(nd, 1);
-    s->f_ext = calloc(nd, sizeof(double));
-    s->q_ref = calloc(nd, sizeof(double));
-    s->ext_dofs = malloc(nd * sizeof(size_t));
-    s->force_grain = calloc(2 * ng, sizeof(double));
-    return s->restless && s->f_ext && s->q_ref && s->ext_dofs && s->force_grain ? GRN_OK
+    s->loads.restless = calloc(nd, 1);
+    s->loads.f_ext = calloc(nd, sizeof(double));
+    s->loads.q_ref = calloc(nd, sizeof(double));
+    s->loads.ext_dofs = malloc(nd * sizeof(size_t));
+    s->loads.force_grain = calloc(2 * ng, sizeof(double));
+    return s->loads.restless && s->loads.f_ext && s->loads.q_ref && s->loads.ext_dofs && s->loads.force_grain ? GRN_OK
                                                                              : GRN_ENOMEM;
 }
 
 void grn__loads_free(grn_sim *s)
 {
-    free(s->restless);
-    free(s->f_ext);
-    free(s->q_ref);
-    free(s->ext_dofs);
-    free(s->force_grain);
-    free(s->drives);
+    free(s->loads.restless);
+    free(s->loads.f_ext);
+    free(s->loads.q_ref);
+    free(s->loads.ext_dofs);
+    free(s->loads.force_grain);
+    free(s->loads.drives);
 }
 
 /* Grain g's share of a plane force F on its dofs: the component along its
@@ -44,40 +44,40 @@ static void grain_components(const grn_sim *s, size_t g, const double F[2], doub
  * acceleration and the drives. */
 static void rebuild(grn_sim *s)
 {
-    memset(s->f_ext, 0, s->n_dof * sizeof(double));
-    memset(s->restless, 0, s->n_dof);
-    s->n_ext_dofs = 0;
+    memset(s->loads.f_ext, 0, s->n_dof * sizeof(double));
+    memset(s->loads.restless, 0, s->n_dof);
+    s->loads.n_ext_dofs = 0;
     for (size_t g = 0; g < s->n_grains; g++) {
         if (s->kinematic[g])
             continue;
-        const double F[2] = {s->force_grain[2 * g] + s->mass[g] * s->body_accel[0],
-                             s->force_grain[2 * g + 1] + s->mass[g] * s->body_accel[1]};
+        const double F[2] = {s->loads.force_grain[2 * g] + s->mass[g] * s->loads.body_accel[0],
+                             s->loads.force_grain[2 * g + 1] + s->mass[g] * s->loads.body_accel[1]};
         double comp[2] = {0.0, 0.0};
         grain_components(s, g, F, comp);
         for (unsigned k = 0; k < s->ndof[g]; k++) {
             const size_t d = s->dof0[g] + k;
-            s->f_ext[d] = comp[k];
+            s->loads.f_ext[d] = comp[k];
             if (comp[k] != 0.0) {
-                s->restless[d] = 1;
-                s->ext_dofs[s->n_ext_dofs++] = d;
+                s->loads.restless[d] = 1;
+                s->loads.ext_dofs[s->loads.n_ext_dofs++] = d;
             }
         }
     }
-    for (size_t k = 0; k < s->n_drives; k++) {
-        const size_t g = s->drives[k].body;
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
+        const size_t g = s->loads.drives[k].body;
         for (unsigned c = 0; c < s->ndof[g]; c++)
-            s->restless[s->dof0[g] + c] = 1;
+            s->loads.restless[s->dof0[g] + c] = 1;
     }
 }
 
 int grn__loads_set_force(grn_sim *s, size_t g, const double force[2])
 {
     if (g == SIZE_MAX) {
-        s->body_accel[0] = force[0];
-        s->body_accel[1] = force[1];
+        s->loads.body_accel[0] = force[0];
+        s->loads.body_accel[1] = force[1];
     } else {
-        s->force_grain[2 * g] = force[0];
-        s->force_grain[2 * g + 1] = force[1];
+        s->loads.force_grain[2 * g] = force[0];
+        s->loads.force_grain[2 * g + 1] = force[1];
     }
     rebuild(s);
     return GRN_OK;
@@ -166,8 +166,8 @@ static int drive_components(grn_sim *s, size_t body, const grn_drive *d, double 
 
 static size_t find_drive(const grn_sim *s, size_t body)
 {
-    for (size_t k = 0; k < s->n_drives; k++)
-        if (s->drives[k].body == body)
+    for (size_t k = 0; k < s->loads.n_drives; k++)
+        if (s->loads.drives[k].body == body)
             return k;
     return SIZE_MAX;
 }
@@ -179,7 +179,7 @@ int grn__loads_set_drive(grn_sim *s, size_t body, const grn_drive *d)
         if (at != SIZE_MAX) {
             for (unsigned c = 0; c < s->ndof[body]; c++)
                 s->v[s->dof0[body] + c] = 0.0; /* stays where it is */
-            s->drives[at] = s->drives[--s->n_drives];
+            s->loads.drives[at] = s->loads.drives[--s->loads.n_drives];
         }
         rebuild(s);
         return GRN_OK;
@@ -191,13 +191,13 @@ int grn__loads_set_drive(grn_sim *s, size_t body, const grn_drive *d)
     if (rc != GRN_OK)
         return rc;
     if (at != SIZE_MAX) {
-        s->drives[at] = entry;
+        s->loads.drives[at] = entry;
     } else {
-        grn__drive *grown = realloc(s->drives, (s->n_drives + 1) * sizeof *grown);
+        grn__drive *grown = realloc(s->loads.drives, (s->loads.n_drives + 1) * sizeof *grown);
         if (!grown)
             return grn__fail(s->err, GRN_ENOMEM, "out of memory for a drive");
-        s->drives = grown;
-        s->drives[s->n_drives++] = entry;
+        s->loads.drives = grown;
+        s->loads.drives[s->loads.n_drives++] = entry;
     }
     rebuild(s);
     return GRN_OK;
@@ -207,7 +207,7 @@ int grn__loads_set_drive(grn_sim *s, size_t body, const grn_drive *d)
  * or the callback's error. */
 static int drive_motion(const grn_sim *s, size_t k, double t, double *u, double *v, double *a)
 {
-    int rc = motion(&s->drives[k].spec, t, u, v, a);
+    int rc = motion(&s->loads.drives[k].spec, t, u, v, a);
     if (rc == GRN_OK && !(isfinite(*u) && isfinite(*v) && isfinite(*a)))
         rc = GRN_EUNSTABLE;
     return rc;
@@ -215,12 +215,12 @@ static int drive_motion(const grn_sim *s, size_t k, double t, double *u, double 
 
 int grn__loads_accel(grn_sim *s, double t, double *a)
 {
-    for (size_t k = 0; k < s->n_ext_dofs; k++) {
-        const size_t d = s->ext_dofs[k];
-        a[d] += s->f_ext[d] * s->im[d];
+    for (size_t k = 0; k < s->loads.n_ext_dofs; k++) {
+        const size_t d = s->loads.ext_dofs[k];
+        a[d] += s->loads.f_ext[d] * s->im[d];
     }
-    for (size_t k = 0; k < s->n_drives; k++) {
-        const grn__drive *dr = &s->drives[k];
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
+        const grn__drive *dr = &s->loads.drives[k];
         double u, v, acc;
         int rc = drive_motion(s, k, t, &u, &v, &acc);
         if (rc != GRN_OK)
@@ -233,8 +233,8 @@ int grn__loads_accel(grn_sim *s, double t, double *a)
 
 int grn__loads_set_state(grn_sim *s, double t)
 {
-    for (size_t k = 0; k < s->n_drives; k++) {
-        const grn__drive *dr = &s->drives[k];
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
+        const grn__drive *dr = &s->loads.drives[k];
         double u, v, acc;
         int rc = drive_motion(s, k, t, &u, &v, &acc);
         if (rc != GRN_OK)
@@ -250,7 +250,7 @@ int grn__loads_set_state(grn_sim *s, double t)
 /* Power drive k delivers to the grains now: - F_on_body . v_body. */
 static double drive_power(const grn_sim *s, size_t k)
 {
-    const size_t body = s->drives[k].body;
+    const size_t body = s->loads.drives[k].body;
     double vb[2], F[2] = {0.0, 0.0};
     grn__sim_grain_velocity(s, body, vb);
     for (size_t m = 0; m < s->n_kin_contacts; m++) {
@@ -263,20 +263,20 @@ static double drive_power(const grn_sim *s, size_t k)
 
 void grn__loads_reference(grn_sim *s)
 {
-    for (size_t k = 0; k < s->n_ext_dofs; k++)
-        s->q_ref[s->ext_dofs[k]] = s->q[s->ext_dofs[k]];
-    for (size_t k = 0; k < s->n_drives; k++) {
-        s->drives[k].work = 0.0;
-        s->drives[k].power = drive_power(s, k);
+    for (size_t k = 0; k < s->loads.n_ext_dofs; k++)
+        s->loads.q_ref[s->loads.ext_dofs[k]] = s->q[s->loads.ext_dofs[k]];
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
+        s->loads.drives[k].work = 0.0;
+        s->loads.drives[k].power = drive_power(s, k);
     }
 }
 
 void grn__loads_account(grn_sim *s, double h)
 {
-    for (size_t k = 0; k < s->n_drives; k++) {
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
         const double p = drive_power(s, k);
-        s->drives[k].work += 0.5 * (s->drives[k].power + p) * h;
-        s->drives[k].power = p;
+        s->loads.drives[k].work += 0.5 * (s->loads.drives[k].power + p) * h;
+        s->loads.drives[k].power = p;
     }
 }
 
@@ -284,10 +284,10 @@ void grn__loads_account(grn_sim *s, double h)
 static double force_work(const grn_sim *s, const unsigned char *in_set)
 {
     double w = 0.0;
-    for (size_t k = 0; k < s->n_ext_dofs; k++) {
-        const size_t d = s->ext_dofs[k];
+    for (size_t k = 0; k < s->loads.n_ext_dofs; k++) {
+        const size_t d = s->loads.ext_dofs[k];
         if (!in_set || in_set[d])
-            w += s->f_ext[d] * (s->q[d] - s->q_ref[d]);
+            w += s->loads.f_ext[d] * (s->q[d] - s->loads.q_ref[d]);
     }
     return w;
 }
@@ -295,8 +295,8 @@ static double force_work(const grn_sim *s, const unsigned char *in_set)
 double grn__loads_work(const grn_sim *s, const unsigned char *in_set)
 {
     double w = force_work(s, in_set);
-    for (size_t k = 0; k < s->n_drives; k++) {
-        const grn__drive *dr = &s->drives[k];
+    for (size_t k = 0; k < s->loads.n_drives; k++) {
+        const grn__drive *dr = &s->loads.drives[k];
         if (!in_set || in_set[s->dof0[dr->body]])
             w += dr->work;
     }

@@ -139,8 +139,8 @@ static int region_shares(const grn_sim *s, const unsigned char *in, const unsign
     for (size_t c = 0; c < s->n_contacts; c++) {
         const double share = 0.5 * ((double)in[s->ci[c]] + (double)in[s->cj[c]]);
         l->elastic += share * U[c];
-        if (s->dissipative && s->ready)
-            l->dissipated += share * s->contact_dissipated[c];
+        if (s->ledger.dissipative && s->ready)
+            l->dissipated += share * s->ledger.contact_dissipated[c];
     }
     free(U);
     l->work = s->ready ? grn__loads_work(s, dof_in) : 0.0;
@@ -196,7 +196,7 @@ int grn_probe_energy_error(const grn_sim *s, double *error)
      * to the energy that entered it; before the first step the reference is
      * the current energy */
     const double e = ek + ep;
-    const double d = s->ready ? s->dissipated : 0.0, w = s->ready ? grn__loads_work(s, NULL) : 0.0;
+    const double d = s->ready ? s->ledger.dissipated : 0.0, w = s->ready ? grn__loads_work(s, NULL) : 0.0;
     const double ref = s->ready ? s->e_ref : e;
     const double scale = fmax(ref, fmax(d, fabs(w))), residual = fabs(e + d - w - ref);
     *error = scale > 0.0 ? residual / scale : residual;

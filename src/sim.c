@@ -147,23 +147,23 @@ static size_t intern_law(grn_sim *s, const grn_force_law *law)
         if (same_law(&s->laws[l], law))
             return l;
     s->laws[s->n_laws] = *law;
-    s->dissipative |= grn__law_dissipative(law);
+    s->ledger.dissipative |= grn__law_dissipative(law);
     return s->n_laws++;
 }
 
 /* With damped contacts each contact keeps its dissipated energy. */
 static int setup_ledger(grn_sim *s)
 {
-    if (!s->dissipative)
+    if (!s->ledger.dissipative)
         return GRN_OK;
     const size_t nc = s->n_contacts ? s->n_contacts : 1;
-    s->contact_dissipated = calloc(nc, sizeof(double));
-    s->hot_power = malloc(nc * sizeof(double));
-    s->hot_contacts = malloc(nc * sizeof(size_t));
-    s->rec_power = malloc(nc * sizeof(double));
-    s->rec_contacts = malloc(nc * sizeof(size_t));
-    return s->contact_dissipated && s->hot_power && s->hot_contacts && s->rec_power &&
-                   s->rec_contacts
+    s->ledger.contact_dissipated = calloc(nc, sizeof(double));
+    s->ledger.hot_power = malloc(nc * sizeof(double));
+    s->ledger.hot_contacts = malloc(nc * sizeof(size_t));
+    s->ledger.rec_power = malloc(nc * sizeof(double));
+    s->ledger.rec_contacts = malloc(nc * sizeof(size_t));
+    return s->ledger.contact_dissipated && s->ledger.hot_power && s->ledger.hot_contacts && s->ledger.rec_power &&
+                   s->ledger.rec_contacts
                ? GRN_OK
                : GRN_ENOMEM;
 }
@@ -171,7 +171,7 @@ static int setup_ledger(grn_sim *s)
 /* A method that needs a(q) alone cannot step damped contacts. */
 static int check_integrator_fits(grn_sim *s)
 {
-    if (s->dissipative && (s->itype->flags & GRN_INTEGRATOR_VELOCITY_FREE))
+    if (s->ledger.dissipative && (s->itype->flags & GRN_INTEGRATOR_VELOCITY_FREE))
         return grn__fail(s->err, GRN_EUNSUPPORTED,
                          "integrator %s needs forces of the positions alone; the network has "
                          "dissipative contacts (use verlet, position_verlet, rk4, dopri5 or gear5)",
@@ -458,8 +458,8 @@ int grn_sim_create(grn_sim **out, const grn_network *net, const grn_sim_options 
         s->max_energy_error = o.max_energy_error;
         s->check_interval = o.check_interval;
         s->itype = o.integrator;
-        s->reach = grn__integrator_reach(o.integrator);
-        s->sleeping = o.sleep && s->reach > 0;
+        s->sleep.reach = grn__integrator_reach(o.integrator);
+        s->sleep.sleeping = o.sleep && s->sleep.reach > 0;
         s->n_grains = net->n_grains;
         s->n_contacts = net->n_contacts;
         rc = build(s, net, &o);
@@ -482,15 +482,15 @@ void grn_sim_destroy(grn_sim *s)
         free(s->region_grains[r]);
     void *arrays[] = {s->mass, s->radius, s->ref, s->axis, s->dof0, s->ndof,
                       s->junction_flag, s->q, s->v, s->im, s->ci, s->cj, s->claw, s->z0,
-                      s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->runs,
-                      s->general, s->zero_dofs, s->region_n, s->region_grains,
+                      s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->plan.runs,
+                      s->plan.general, s->plan.zero_dofs, s->region_n, s->region_grains,
                       s->chain_first, s->chain_n, s->chain_axis, s->junctions, s->ws,
-                      s->t_sleep, s->asleep, s->flyers, s->ranges, s->edges,
-                      s->hubs, s->hub_dofs, s->hub_general, s->hub_pins, s->active_runs,
-                      s->awake_hubs, s->awake_junctions, s->run_iv, s->run_n_iv,
+                      s->sleep.t_sleep, s->sleep.asleep, s->sleep.flyers, s->sleep.ranges, s->sleep.edges,
+                      s->sleep.hubs, s->sleep.hub_dofs, s->sleep.hub_general, s->sleep.hub_pins, s->sleep.active_runs,
+                      s->sleep.awake_hubs, s->sleep.awake_junctions, s->sleep.run_iv, s->sleep.run_n_iv,
                       s->kinematic, s->wall, s->linear_contact, s->kin_dofs, s->kin_contacts,
-                      s->contact_dissipated, s->hot_power, s->hot_contacts,
-                      s->rec_power, s->rec_contacts};
+                      s->ledger.contact_dissipated, s->ledger.hot_power, s->ledger.hot_contacts,
+                      s->ledger.rec_power, s->ledger.rec_contacts};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(arrays[k]);
     free(s);
@@ -546,7 +546,7 @@ int grn_sim_set_dt(grn_sim *s, double dt)
         return GRN_EINVAL;
     if (!grn__positive(dt))
         return grn__fail(s->err, GRN_EINVAL, "dt must be finite and > 0 (got %g)", dt);
-    if (s->sleeping && dt > s->dt)
+    if (s->sleep.sleeping && dt > s->dt)
         grn__sleep_wake_all(s); /* a grain asleep still may drift with the longer step */
     s->dt = dt;
     s->t_base = s->t;
@@ -597,7 +597,7 @@ int grn_sim_reset(grn_sim *s)
         return GRN_EINVAL;
     memset(s->q, 0, s->n_dof * sizeof(double));
     memset(s->v, 0, s->n_dof * sizeof(double));
-    if (s->sleeping)
+    if (s->sleep.sleeping)
         grn__sleep_forget(s);
     s->t = s->t_base = 0.0;
     s->k_since_base = s->steps = 0;
@@ -795,7 +795,7 @@ int grn_sim_awake_count(const grn_sim *s, size_t *awake_dofs)
 {
     if (!s || !awake_dofs)
         return GRN_EINVAL;
-    *awake_dofs = s->sleeping ? grn__sleep_awake_count(s) : s->n_dof;
+    *awake_dofs = s->sleep.sleeping ? grn__sleep_awake_count(s) : s->n_dof;
     return GRN_OK;
 }
 
@@ -851,7 +851,7 @@ static double contacts_energy(const grn_sim *s, size_t c, size_t n)
  * none), else one range of all. */
 static int moving_ranges(grn_sim *s, size_t *n, const size_t **ranges, size_t all[2])
 {
-    if (s->sleeping)
+    if (s->sleep.sleeping)
         return grn__sleep_ranges(s, n, ranges);
     all[0] = 0;
     all[1] = s->n_dof;
@@ -867,7 +867,7 @@ static int energy_parts(grn_sim *s, double *kinetic, double *elastic)
 {
     size_t n, all[2];
     const size_t *ranges;
-    double ke = s->sleep_ke, pe = 0.0;
+    double ke = s->sleep.sleep_ke, pe = 0.0;
     if (moving_ranges(s, &n, &ranges, all) != GRN_OK)
         return GRN_ENOMEM;
     for (size_t k = 0; k < n; k++)
@@ -878,15 +878,15 @@ static int energy_parts(grn_sim *s, double *kinetic, double *elastic)
         const size_t d = s->kin_dofs[k];
         ke -= 0.5 * s->v[d] * s->v[d];
     }
-    for (size_t r = 0; r < s->n_runs; r++) {
-        const grn__run *run = &s->runs[r];
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        const grn__run *run = &s->plan.runs[r];
         size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++)
             if (iv[2 * k] < iv[2 * k + 1])
                 pe += contacts_energy(s, run->c0 + iv[2 * k], iv[2 * k + 1] - iv[2 * k]);
     }
-    for (size_t g = 0; g < s->n_general; g++)
-        pe += contacts_energy(s, s->general[g], 1);
+    for (size_t g = 0; g < s->plan.n_general; g++)
+        pe += contacts_energy(s, s->plan.general[g], 1);
     *kinetic = ke;
     *elastic = pe;
     return GRN_OK;
@@ -958,12 +958,12 @@ static int check_state(grn_sim *s, int with_energy)
     const double work = outside_work(s);
     /* relative to the energy that entered the balance: E0, and what was
      * dissipated and done from outside (a loaded grain starting at rest) */
-    const double scale = fmax(s->e_ref, fmax(s->dissipated, fabs(work)));
+    const double scale = fmax(s->e_ref, fmax(s->ledger.dissipated, fabs(work)));
     if (isfinite(s->max_energy_error) && scale > 0.0) {
         double e;
         if (grn__sim_total_energy(s, &e) != GRN_OK)
             return out_of_memory(s, "checking the energy");
-        double rel = fabs(e + s->dissipated - work - s->e_ref) / scale;
+        double rel = fabs(e + s->ledger.dissipated - work - s->e_ref) / scale;
         if (!(rel <= s->max_energy_error)) {
             char why[96];
             snprintf(why, sizeof why, "relative energy error %.3g exceeds %.3g", rel,
@@ -980,13 +980,13 @@ int grn_sim_ledger(grn_sim *s, grn_ledger *out)
         return s ? grn__fail(s->err, GRN_EINVAL, "NULL ledger") : GRN_EINVAL;
     grn_ledger l;
     memset(&l, 0, sizeof l);
-    if (s->sleeping && s->ready)
+    if (s->sleep.sleeping && s->ready)
         grn__sleep_sync(s);
     if (energy_parts(s, &l.kinetic, &l.elastic) != GRN_OK)
         return out_of_memory(s, "for the ledger");
     /* before the first step the current state is the reference */
     l.initial = s->ready ? s->e_ref : l.kinetic + l.elastic;
-    l.dissipated = s->ready ? s->dissipated : 0.0;
+    l.dissipated = s->ready ? s->ledger.dissipated : 0.0;
     l.work = s->ready ? outside_work(s) : 0.0;
     const double scale = fmax(l.initial, fmax(l.dissipated, fabs(l.work)));
     const double residual = l.initial + l.work - l.dissipated - (l.kinetic + l.elastic);
@@ -1020,7 +1020,7 @@ int grn_sim_set_force(grn_sim *s, size_t g, const double force[2])
     int rc = loads_settable(s);
     if (rc != GRN_OK)
         return rc;
-    if (s->sleeping && s->ready)
+    if (s->sleep.sleeping && s->ready)
         grn__sleep_sync(s);
     grn__loads_set_force(s, g, force);
     state_changed(s);
@@ -1037,7 +1037,7 @@ int grn_sim_set_body_force(grn_sim *s, const double accel[2])
     int rc = loads_settable(s);
     if (rc != GRN_OK)
         return rc;
-    if (s->sleeping && s->ready)
+    if (s->sleep.sleeping && s->ready)
         grn__sleep_sync(s);
     grn__loads_set_force(s, SIZE_MAX, accel);
     state_changed(s);
@@ -1058,7 +1058,7 @@ int grn_sim_drive(grn_sim *s, size_t body, const grn_drive *drive)
     int rc = loads_settable(s);
     if (rc != GRN_OK)
         return rc;
-    if (s->sleeping && s->ready)
+    if (s->sleep.sleeping && s->ready)
         grn__sleep_sync(s);
     rc = grn__loads_set_drive(s, body, drive);
     if (rc != GRN_OK)
@@ -1077,7 +1077,7 @@ int grn_sim_body_force(grn_sim *s, size_t g, double force[2])
     if (g >= s->n_grains)
         return grn__fail(s->err, GRN_ERANGE, "grain %zu: the simulation has %zu grains", g,
                          s->n_grains);
-    if (s->sleeping && s->ready)
+    if (s->sleep.sleeping && s->ready)
         grn__sleep_sync(s);
     double F[2] = {0.0, 0.0};
     const size_t *list = s->kinematic[g] ? s->kin_contacts : NULL;
@@ -1101,7 +1101,7 @@ static int sim_accel(void *ctx, double t, const double *q, const double *v, doub
 {
     grn_sim *s = ctx;
     grn__kernel_accel(s, q, v, a);
-    return s->n_ext_dofs || s->n_drives ? grn__loads_accel(s, t, a) : GRN_OK;
+    return s->loads.n_ext_dofs || s->loads.n_drives ? grn__loads_accel(s, t, a) : GRN_OK;
 }
 
 /* The ledger over the step just taken from time t0: the dissipated energy
@@ -1109,15 +1109,15 @@ static int sim_accel(void *ctx, double t, const double *q, const double *v, doub
  * order in the step; docs/physics.md). */
 static void account_step(grn_sim *s, double t0)
 {
-    if (s->dissipative) {
+    if (s->ledger.dissipative) {
         const double h = s->t - t0;
-        const double p = s->power_recordable && (s->itype->flags & GRN_INTEGRATOR_END_STATE_EVAL)
+        const double p = s->ledger.power_recordable && (s->itype->flags & GRN_INTEGRATOR_END_STATE_EVAL)
                              ? grn__kernel_power_recorded(s, h)
                              : grn__kernel_power(s, s->q, s->v, h);
-        s->dissipated += 0.5 * (s->power + p) * (s->t - t0);
-        s->power = p;
+        s->ledger.dissipated += 0.5 * (s->ledger.power + p) * (s->t - t0);
+        s->ledger.power = p;
     }
-    if (s->n_drives)
+    if (s->loads.n_drives)
         grn__loads_account(s, s->t - t0);
 }
 
@@ -1136,9 +1136,9 @@ static grn_system sim_system(grn_sim *s)
  * (all = 1). */
 static void track_junctions(grn_sim *s, int all)
 {
-    const int listed = !all && s->sleeping && !s->ranges_dirty;
-    const size_t *list = listed ? s->awake_junctions : s->junctions;
-    const size_t n = listed ? s->n_awake_junctions : s->n_junctions;
+    const int listed = !all && s->sleep.sleeping && !s->sleep.ranges_dirty;
+    const size_t *list = listed ? s->sleep.awake_junctions : s->junctions;
+    const size_t n = listed ? s->sleep.n_awake_junctions : s->n_junctions;
     for (size_t k = 0; k < n; k++) {
         size_t g = list[k];
         double u[2];
@@ -1158,7 +1158,7 @@ static int ensure_ready(grn_sim *s)
         return grn__fail(s->err, GRN_EUNSTABLE, "the simulation is unstable: call grn_sim_reset()");
     if (s->ready)
         return GRN_OK;
-    if (s->sleeping)
+    if (s->sleep.sleeping)
         grn__sleep_wake_all(s);
     int finite;
     if (state_is_finite(s, &finite) != GRN_OK)
@@ -1171,16 +1171,16 @@ static int ensure_ready(grn_sim *s)
     int rc = s->itype->init(s->ws, &sys, &s->stats, s->t, s->q, s->v);
     if (rc != GRN_OK)
         return grn__fail(s->err, rc, "integrator %s failed to start", s->itype->name);
-    if (s->sleeping && grn__sleep_settle(s) != GRN_OK)
+    if (s->sleep.sleeping && grn__sleep_settle(s) != GRN_OK)
         return out_of_memory(s, "putting grains to sleep");
     if (grn__sim_total_energy(s, &s->e_ref) != GRN_OK)
         return out_of_memory(s, "for the energy reference");
-    s->dissipated = 0.0;
-    if (s->dissipative) {
-        memset(s->contact_dissipated, 0, s->n_contacts * sizeof(double));
-        s->n_hot = 0;
+    s->ledger.dissipated = 0.0;
+    if (s->ledger.dissipative) {
+        memset(s->ledger.contact_dissipated, 0, s->n_contacts * sizeof(double));
+        s->ledger.n_hot = 0;
     }
-    s->power = s->dissipative ? grn__kernel_power(s, s->q, s->v, 0.0) : 0.0;
+    s->ledger.power = s->ledger.dissipative ? grn__kernel_power(s, s->q, s->v, 0.0) : 0.0;
     grn__loads_reference(s);
     s->junction_max2 = 0.0;
     track_junctions(s, 1);
@@ -1194,7 +1194,7 @@ static int ensure_ready(grn_sim *s)
 
 static int notify_observers(grn_sim *s)
 {
-    if (s->sleeping && grn__observers_due(&s->observers))
+    if (s->sleep.sleeping && grn__observers_due(&s->observers))
         grn__sleep_sync(s);
     int stop;
     const int rc = grn__observers_after_step(&s->observers, s, &stop);
@@ -1216,12 +1216,12 @@ static int notify_observers(grn_sim *s)
 static int integrate(grn_sim *s, double *t, double *dt)
 {
     grn_system sys = sim_system(s);
-    if (s->sleeping) {
+    if (s->sleep.sleeping) {
         grn__sleep_wake_before_step(s, *dt);
         if (grn__sleep_ranges(s, &sys.n_ranges, &sys.ranges) != GRN_OK)
             return GRN_ENOMEM;
         if (sys.n_ranges == 0) {
-            s->n_rec = 0; /* no evaluation: every contact is open */
+            s->ledger.n_rec = 0; /* no evaluation: every contact is open */
             *t += *dt;
             s->stats.steps++;
             if (s->itype->flags & GRN_INTEGRATOR_ADAPTIVE) {
@@ -1258,11 +1258,11 @@ static int step_once(grn_sim *s, double h)
     }
     if (!isfinite(s->t))
         return grn__sim_fail_unstable(s, "the time overflowed (a step too long for the run)");
-    if (s->n_drives && grn__loads_set_state(s, s->t) != GRN_OK)
+    if (s->loads.n_drives && grn__loads_set_state(s, s->t) != GRN_OK)
         return grn__sim_fail_unstable(s, "a driver's motion failed or is not finite");
     account_step(s, t0);
     track_junctions(s, 0);
-    if (s->sleeping && grn__sleep_after_step(s) != GRN_OK)
+    if (s->sleep.sleeping && grn__sleep_after_step(s) != GRN_OK)
         return out_of_memory(s, "putting grains to sleep");
     if (--s->check_countdown == 0) {
         s->check_countdown = s->check_interval;
@@ -1276,7 +1276,7 @@ static int step_once(grn_sim *s, double h)
 /* End of a stepping call: sleeping dofs brought up to date, full check. */
 static int finish_call(grn_sim *s, int rc)
 {
-    if (s->sleeping) {
+    if (s->sleep.sleeping) {
         grn__sleep_sync(s);
         track_junctions(s, 1);
     }
@@ -1291,15 +1291,15 @@ int grn__sim_end(grn_sim *s, int rc) { return finish_call(s, rc); }
 
 int grn__sim_accel_now(grn_sim *s, double *a)
 {
-    const double *last = s->last_a;
+    const double *last = s->plan.last_a;
     memset(a, 0, s->n_dof * sizeof(double));
     const int rc = sim_accel(s, s->t, s->q, s->v, a);
-    s->last_a = last;
+    s->plan.last_a = last;
     for (size_t k = 0; k < s->n_kin_dofs; k++)
         a[s->kin_dofs[k]] = 0.0;
-    if (s->sleeping)
+    if (s->sleep.sleeping)
         for (size_t d = 0; d < s->n_dof; d++)
-            a[d] = s->asleep[d] ? 0.0 : a[d];
+            a[d] = s->sleep.asleep[d] ? 0.0 : a[d];
     return rc;
 }
 

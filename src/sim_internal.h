@@ -129,6 +129,97 @@ typedef struct grn__drive {
     double work, power; /* work done on the grains since the reference; power now */
 } grn__drive;
 
+/* The force kernel's compiled plan (kernel.c): runs of chain contacts
+ * and the remaining "general" contacts grouped by law, the dofs no run
+ * writes, its scratch and its record of the last evaluation. */
+typedef struct grn__plan {
+    unsigned vector_doubles; /* grn__vector_doubles(): which runs take two-pass loops */
+    grn__run *runs;
+    size_t n_runs;
+    size_t *general;  /* contacts outside runs, sorted by law */
+    size_t n_general;
+    size_t *zero_dofs; /* dofs not written by any run: cleared before forces */
+    size_t n_zero_dofs;
+    const double *last_a; /* accelerations of the last force evaluation */
+    unsigned evals;       /* force evaluations, counted modulo 2^32 */
+    /* scratch: overlaps, forces (fbuf[0] carries the force of the previous
+     * block's last contact), contact normals (planar model), overlap rates
+     * and dissipated powers of a block (dissipative laws) */
+    double zbuf[GRN_BLOCK], fbuf[GRN_BLOCK + 1], nbuf[2 * GRN_BLOCK];
+    double rbuf[GRN_BLOCK], pbuf[GRN_BLOCK];
+} grn__plan;
+
+/* The sleep bookkeeping (sleep.c, the hubs in hubs.c). The kernel reads
+ * the awake lists (sleeping, ranges_dirty, active_runs, awake_hubs,
+ * run_iv) to evaluate only what is awake. */
+typedef struct grn__sleep {
+    int sleeping;         /* grains at rest or in free flight are not stepped */
+    unsigned reach;       /* contacts a disturbance crosses in a step */
+    double *t_sleep;      /* per dof: time its q was last brought up to date */
+    unsigned char *asleep; /* per dof */
+    size_t *flyers;       /* asleep dofs with v != 0 (may list woken ones) */
+    size_t n_flyers, cap_flyers;
+    size_t *ranges;       /* awake dof ranges handed to the integrator */
+    size_t n_ranges, cap_ranges;
+    int ranges_dirty;     /* the ranges and the three lists below are out of date */
+    size_t *active_runs;  /* runs with an awake grain */
+    size_t n_active_runs;
+    size_t *awake_hubs;   /* hubs awake */
+    size_t n_awake_hubs;
+    size_t *awake_junctions; /* junction grains awake */
+    size_t n_awake_junctions;
+    /* grn__run_intervals() of every run, 2 GRN_RUN_INTERVALS entries and a
+     * count per run: up to date with the lists (the windows of dense
+     * stepping never change) */
+    size_t *run_iv, *run_n_iv;
+    grn__edge *edges;     /* the window edges, rebuilt when windows changed */
+    size_t n_edges;
+    int edges_dirty;
+    double sleep_ke;      /* kinetic energy of the sleeping dofs */
+    /* the hubs: connected groups of the dofs outside runs, the pinned
+     * grains and the general contacts between them, each asleep as a whole
+     * while at rest */
+    grn__hub *hubs;
+    size_t n_hubs, n_hubs_asleep;
+    size_t *hub_dofs, *hub_general, *hub_pins;
+    unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
+    unsigned settle_countdown;     /* steps to the next look for sleepers */
+    int carve_pending;             /* the next look splits windows */
+} grn__sleep;
+
+/* Loads and drivers (loads.c): a loaded or driven dof is restless and
+ * never sleeps; f_ext holds each dof's constant external force, from the
+ * point forces (force_grain, 2 per grain) and the uniform body
+ * acceleration; q_ref the displacements at the ledger's reference. */
+typedef struct grn__loads {
+    unsigned char *restless;
+    double *f_ext, *force_grain, *q_ref;
+    double body_accel[2];
+    size_t *ext_dofs;
+    size_t n_ext_dofs;
+    grn__drive *drives;
+    size_t n_drives;
+} grn__loads;
+
+/* The energy ledger: dissipative laws present; energy dissipated since the
+ * reference state (trapezoidal rule over the steps, sim.c) and the power at
+ * the current state; per contact (kernel.c; n_contacts each, allocated with
+ * dissipative laws) the energy dissipated since the reference, the
+ * contacts that dissipated at the last look and their powers, and the
+ * powers the last force evaluation recorded (those with p != 0) when every
+ * dissipative contact is evaluated by a loop that records them
+ * (power_recordable): an integrator whose last evaluation is at its end
+ * state (GRN_INTEGRATOR_END_STATE_EVAL) then needs no power pass. */
+typedef struct grn__ledger {
+    int dissipative;
+    double dissipated, power;
+    double *contact_dissipated, *hot_power;
+    size_t *hot_contacts, n_hot;
+    double *rec_power;
+    size_t *rec_contacts, n_rec;
+    int power_recordable;
+} grn__ledger;
+
 struct grn_sim {
     grn_model model;
     double dt;
@@ -169,15 +260,6 @@ struct grn_sim {
     grn_force_law *laws;
     size_t n_laws;
 
-    /* force kernel plan */
-    unsigned vector_doubles; /* grn__vector_doubles(): which runs take two-pass loops (kernel.c) */
-    grn__run *runs;
-    size_t n_runs;
-    size_t *general;  /* contacts outside runs, sorted by law */
-    size_t n_general;
-    size_t *zero_dofs; /* dofs not written by any run: cleared before forces */
-    size_t n_zero_dofs;
-
     /* regions and chains copied from the network */
     size_t n_regions;
     size_t *region_n;
@@ -203,81 +285,14 @@ struct grn_sim {
     unsigned check_countdown, energy_countdown; /* steps / checks to the next check */
     double e_ref; /* total energy when stepping started from a changed state */
 
-    /* sleeping grains (sleep.c) */
-    int sleeping;         /* grains at rest or in free flight are not stepped */
-    unsigned reach;       /* contacts a disturbance crosses in a step */
-    double *t_sleep;      /* per dof: time its q was last brought up to date */
-    unsigned char *asleep; /* per dof */
-    size_t *flyers;       /* asleep dofs with v != 0 (may list woken ones) */
-    size_t n_flyers, cap_flyers;
-    size_t *ranges;       /* awake dof ranges handed to the integrator */
-    size_t n_ranges, cap_ranges;
-    int ranges_dirty;     /* the ranges and the three lists below are out of date */
-    size_t *active_runs;  /* runs with an awake grain */
-    size_t n_active_runs;
-    size_t *awake_hubs;   /* hubs awake */
-    size_t n_awake_hubs;
-    size_t *awake_junctions; /* junction grains awake */
-    size_t n_awake_junctions;
-    /* grn__run_intervals() of every run, 2 GRN_RUN_INTERVALS entries and a
-     * count per run: up to date with the lists (the windows of dense
-     * stepping never change) */
-    size_t *run_iv, *run_n_iv;
-    grn__edge *edges;     /* the window edges, rebuilt when windows changed */
-    size_t n_edges;
-    int edges_dirty;
-    double sleep_ke;      /* kinetic energy of the sleeping dofs */
-    /* the hubs: connected groups of the dofs outside runs, the pinned
-     * grains and the general contacts between them, each asleep as a whole
-     * while at rest (sleep.c) */
-    grn__hub *hubs;
-    size_t n_hubs, n_hubs_asleep;
-    size_t *hub_dofs, *hub_general, *hub_pins;
-    const double *last_a; /* accelerations of the last force evaluation */
-    unsigned evals;       /* force evaluations, counted modulo 2^32 (kernel.c) */
-    unsigned long long late_wakes; /* contacts found closed with a sleeping grain */
-    unsigned settle_countdown;     /* steps to the next look for sleepers */
-    int carve_pending;             /* the next look splits windows (sleep.c) */
-
+    /* the parts below each belong to one module, which alone writes them;
+     * the others read them through that module's functions or as noted */
+    grn__plan plan;           /* kernel.c */
+    grn__sleep sleep;         /* sleep.c and hubs.c */
+    grn__loads loads;         /* loads.c */
+    grn__ledger ledger;       /* the accounts: sim.c; per contact: kernel.c */
     grn__observers observers; /* observe.c */
-    int stop_requested;        /* an observer asked to end the stepping call */
-
-    /* loads and drivers (sim.c): a loaded or driven dof is restless and
-     * never sleeps; f_ext holds each dof's constant external force, from
-     * the point forces (force_grain, 2 per grain) and the uniform body
-     * acceleration; q_ref the displacements at the ledger's reference */
-    unsigned char *restless;
-    double *f_ext, *force_grain, *q_ref;
-    double body_accel[2];
-    size_t *ext_dofs;
-    size_t n_ext_dofs;
-    grn__drive *drives;
-    size_t n_drives;
-
-    /* energy ledger: dissipative laws present; energy dissipated since the
-     * reference state (trapezoidal rule over the steps, sim.c) and the power
-     * at the current state */
-    int dissipative;
-    double dissipated, power;
-    /* per contact: energy dissipated since the reference; the contacts that
-     * dissipated at the last look and their powers (kernel.c; n_contacts
-     * each, allocated with dissipative laws) */
-    double *contact_dissipated, *hot_power;
-    size_t *hot_contacts, n_hot;
-    /* the dissipated powers of the last force evaluation, contact by
-     * contact (those with p != 0), when every dissipative contact is
-     * evaluated by a loop that records them (power_recordable, kernel.c):
-     * an integrator whose last evaluation is at its end state
-     * (GRN_INTEGRATOR_END_STATE_EVAL) then needs no power pass */
-    double *rec_power;
-    size_t *rec_contacts, n_rec;
-    int power_recordable;
-
-    /* force-kernel scratch: overlaps, forces (fbuf[0] carries the force of
-     * the previous block's last contact), contact normals (planar model) */
-    double zbuf[GRN_BLOCK], fbuf[GRN_BLOCK + 1], nbuf[2 * GRN_BLOCK];
-    /* overlap rates and dissipated powers of a block (dissipative laws) */
-    double rbuf[GRN_BLOCK], pbuf[GRN_BLOCK];
+    int stop_requested;       /* an observer asked to end the stepping call */
     char err[GRN_ERRMSG_SIZE];
 };
 

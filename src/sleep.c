@@ -86,7 +86,7 @@
 #define CARVE_MIN_GRAINS 16u  /* a window splits around no fewer quiet grains (each split
                                * adds two edges to check and an interval to loop over) */
 
-/* s->asleep[d]: awake, asleep in free flight (or at rest), asleep still */
+/* s->sleep.asleep[d]: awake, asleep in free flight (or at rest), asleep still */
 enum { DOF_AWAKE = 0, DOF_FLYING = 1, DOF_STILL = 2 };
 
 /* ---- set-up --------------------------------------------------------------- */
@@ -94,8 +94,8 @@ enum { DOF_AWAKE = 0, DOF_FLYING = 1, DOF_STILL = 2 };
 /* The awake set changed: the ranges and the window edges are out of date. */
 static void windows_changed(grn_sim *s)
 {
-    s->ranges_dirty = 1;
-    s->edges_dirty = 1;
+    s->sleep.ranges_dirty = 1;
+    s->sleep.edges_dirty = 1;
 }
 
 /* First dof of grain k of run r. */
@@ -138,22 +138,22 @@ static int setup_pins(grn_sim *s)
         free(touched);
         return GRN_ENOMEM;
     }
-    for (size_t r = 0; r < s->n_runs; r++)
-        for (size_t k = 0; k <= s->runs[r].count; k++) {
-            size_t d = run_dof(&s->runs[r], k);
+    for (size_t r = 0; r < s->plan.n_runs; r++)
+        for (size_t k = 0; k <= s->plan.runs[r].count; k++) {
+            size_t d = run_dof(&s->plan.runs[r], k);
             cover[d] += cover[d] < 2;
         }
     for (size_t d = 0; d < s->n_dof; d++)
         touched[d] = cover[d] > 1;
-    for (size_t g = 0; g < s->n_general; g++) {
-        size_t c = s->general[g];
+    for (size_t g = 0; g < s->plan.n_general; g++) {
+        size_t c = s->plan.general[g];
         touched[s->dof0[s->ci[c]]] = touched[s->dof0[s->cj[c]]] = 1;
     }
-    for (size_t r = 0; r < s->n_runs; r++) {
-        grn__run *run = &s->runs[r];
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        grn__run *run = &s->plan.runs[r];
         for (size_t k = 0; k <= run->count; k++)
             if (touched[run_dof(run, k)])
-                pin_grain(run, k, s->reach);
+                pin_grain(run, k, s->sleep.reach);
     }
     free(cover);
     free(touched);
@@ -164,21 +164,21 @@ static void build_awake_lists(grn_sim *s);
 
 int grn__sleep_setup(grn_sim *s)
 {
-    s->t_sleep = calloc(s->n_dof, sizeof(double));
-    s->asleep = calloc(s->n_dof, 1);
+    s->sleep.t_sleep = calloc(s->n_dof, sizeof(double));
+    s->sleep.asleep = calloc(s->n_dof, 1);
     /* at most GRN_RUN_INTERVALS intervals per run, two edges each */
-    s->edges = malloc((2 * GRN_RUN_INTERVALS * s->n_runs + 1) * sizeof *s->edges);
-    s->edges_dirty = 1;
-    s->carve_pending = 1;
-    s->active_runs = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
-    s->run_n_iv = malloc((s->n_runs ? s->n_runs : 1) * sizeof(size_t));
-    s->run_iv = malloc((s->n_runs ? s->n_runs : 1) * 2 * GRN_RUN_INTERVALS * sizeof(size_t));
-    s->awake_junctions = malloc((s->n_junctions ? s->n_junctions : 1) * sizeof(size_t));
-    if (!s->t_sleep || !s->asleep || !s->edges || !s->active_runs || !s->awake_junctions ||
-        !s->run_n_iv || !s->run_iv || setup_pins(s) != GRN_OK || grn__hubs_setup(s) != GRN_OK)
+    s->sleep.edges = malloc((2 * GRN_RUN_INTERVALS * s->plan.n_runs + 1) * sizeof *s->sleep.edges);
+    s->sleep.edges_dirty = 1;
+    s->sleep.carve_pending = 1;
+    s->sleep.active_runs = malloc((s->plan.n_runs ? s->plan.n_runs : 1) * sizeof(size_t));
+    s->sleep.run_n_iv = malloc((s->plan.n_runs ? s->plan.n_runs : 1) * sizeof(size_t));
+    s->sleep.run_iv = malloc((s->plan.n_runs ? s->plan.n_runs : 1) * 2 * GRN_RUN_INTERVALS * sizeof(size_t));
+    s->sleep.awake_junctions = malloc((s->n_junctions ? s->n_junctions : 1) * sizeof(size_t));
+    if (!s->sleep.t_sleep || !s->sleep.asleep || !s->sleep.edges || !s->sleep.active_runs || !s->sleep.awake_junctions ||
+        !s->sleep.run_n_iv || !s->sleep.run_iv || setup_pins(s) != GRN_OK || grn__hubs_setup(s) != GRN_OK)
         return GRN_ENOMEM;
-    s->awake_hubs = malloc((s->n_hubs ? s->n_hubs : 1) * sizeof(size_t));
-    if (!s->awake_hubs)
+    s->sleep.awake_hubs = malloc((s->sleep.n_hubs ? s->sleep.n_hubs : 1) * sizeof(size_t));
+    if (!s->sleep.awake_hubs)
         return GRN_ENOMEM;
     build_awake_lists(s); /* every window full: the intervals of dense stepping */
     return GRN_OK;
@@ -194,7 +194,7 @@ static double run_z0(const grn_sim *s, const grn__run *r, size_t k)
 /* Position of dof d now, whether it sleeps or not. */
 static double position_now(const grn_sim *s, size_t d)
 {
-    return s->asleep[d] == DOF_FLYING ? s->q[d] + s->v[d] * (s->t - s->t_sleep[d]) : s->q[d];
+    return s->sleep.asleep[d] == DOF_FLYING ? s->q[d] + s->v[d] * (s->t - s->sleep.t_sleep[d]) : s->q[d];
 }
 
 /* Whether dense stepping leaves the awake dof d where it is: every drift of
@@ -212,7 +212,7 @@ static int drift_rounds_away(const grn_sim *s, size_t d)
 /* The velocity dof d's position moves with once asleep: 0 for a still one. */
 static double drift_velocity(const grn_sim *s, size_t d)
 {
-    if (s->asleep[d] == DOF_STILL || (s->asleep[d] == DOF_AWAKE && drift_rounds_away(s, d)))
+    if (s->sleep.asleep[d] == DOF_STILL || (s->sleep.asleep[d] == DOF_AWAKE && drift_rounds_away(s, d)))
         return 0.0;
     return s->v[d];
 }
@@ -277,8 +277,8 @@ static double grain_norm(const grn__run *r, const double *x, size_t d)
 static double grain_accel(const grn_sim *s, const grn__run *r, size_t k)
 {
     size_t d = run_dof(r, k);
-    const double load = s->n_ext_dofs ? grain_norm(r, s->f_ext, d) * s->im[d] : 0.0;
-    return (s->asleep[d] || !s->last_a ? 0.0 : grain_norm(r, s->last_a, d)) + load;
+    const double load = s->loads.n_ext_dofs ? grain_norm(r, s->loads.f_ext, d) * s->im[d] : 0.0;
+    return (s->sleep.asleep[d] || !s->plan.last_a ? 0.0 : grain_norm(r, s->plan.last_a, d)) + load;
 }
 
 /* How far the overlap of contact k (grains k, k+1) can grow in a step of h:
@@ -324,7 +324,7 @@ static GRN_ALWAYS_INLINE int may_close(const grn_sim *s, const grn__run *r, size
 static GRN_ALWAYS_INLINE int reach_may_close(const grn_sim *s, const grn__run *r, size_t k0,
                                               int dir, double h, double factor)
 {
-    for (unsigned j = 0; j < s->reach; j++) {
+    for (unsigned j = 0; j < s->sleep.reach; j++) {
         if (dir < 0 && j > k0)
             break;
         size_t k = dir > 0 ? k0 + j : k0 - j;
@@ -341,15 +341,15 @@ static double dof_kinetic(const grn_sim *s, size_t d) { return 0.5 * s->v[d] * s
 static void wake(grn_sim *s, size_t d)
 {
     s->q[d] = position_now(s, d);
-    s->asleep[d] = DOF_AWAKE;
-    s->sleep_ke -= dof_kinetic(s, d);
+    s->sleep.asleep[d] = DOF_AWAKE;
+    s->sleep.sleep_ke -= dof_kinetic(s, d);
     windows_changed(s);
 }
 
 static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
 {
     for (size_t c = 0; c < r->stride; c++)
-        if (s->asleep[run_dof(r, k) + c])
+        if (s->sleep.asleep[run_dof(r, k) + c])
             wake(s, run_dof(r, k) + c);
 }
 
@@ -357,7 +357,7 @@ static void wake_grain(grn_sim *s, const grn__run *r, size_t k)
  * way. */
 static int reserve_flyers(grn_sim *s, size_t n)
 {
-    return grn__reserve((void **)&s->flyers, &s->cap_flyers, s->n_flyers + n, sizeof(size_t));
+    return grn__reserve((void **)&s->sleep.flyers, &s->sleep.cap_flyers, s->sleep.n_flyers + n, sizeof(size_t));
 }
 
 static int put_to_sleep(grn_sim *s, size_t d)
@@ -366,11 +366,11 @@ static int put_to_sleep(grn_sim *s, size_t d)
     if (s->v[d] != 0.0 && !still) {
         if (reserve_flyers(s, 1) != GRN_OK)
             return GRN_ENOMEM;
-        s->flyers[s->n_flyers++] = d;
+        s->sleep.flyers[s->sleep.n_flyers++] = d;
     }
-    s->asleep[d] = still ? DOF_STILL : DOF_FLYING;
-    s->t_sleep[d] = s->t;
-    s->sleep_ke += dof_kinetic(s, d);
+    s->sleep.asleep[d] = still ? DOF_STILL : DOF_FLYING;
+    s->sleep.t_sleep[d] = s->t;
+    s->sleep.sleep_ke += dof_kinetic(s, d);
     windows_changed(s);
     return GRN_OK;
 }
@@ -403,20 +403,20 @@ static int pinned(const grn__run *r, size_t k) { return pin_holding(r, k, 0) != 
 /* Pin k of hub `hub`; *run (if run is not NULL) receives the run it lies in. */
 static grn__pin *hub_pin(const grn_sim *s, const grn__hub *hub, size_t k, grn__run **run)
 {
-    const size_t *rp = s->hub_pins + 2 * (hub->pin0 + k);
+    const size_t *rp = s->sleep.hub_pins + 2 * (hub->pin0 + k);
     if (run)
-        *run = &s->runs[rp[0]];
-    return &s->runs[rp[0]].pins[rp[1]];
+        *run = &s->plan.runs[rp[0]];
+    return &s->plan.runs[rp[0]].pins[rp[1]];
 }
 
 /* Call fn on every dof of hub h: its dofs outside runs, then its pinned
  * grains' dofs. Stops at the first status other than GRN_OK and returns it. */
 static int for_hub_dofs(grn_sim *s, size_t h, int (*fn)(grn_sim *, size_t))
 {
-    const grn__hub *hub = &s->hubs[h];
+    const grn__hub *hub = &s->sleep.hubs[h];
     int rc = GRN_OK;
     for (size_t k = 0; k < hub->n_dofs && rc == GRN_OK; k++)
-        rc = fn(s, s->hub_dofs[hub->dof0 + k]);
+        rc = fn(s, s->sleep.hub_dofs[hub->dof0 + k]);
     for (size_t p = 0; p < hub->n_pins && rc == GRN_OK; p++) {
         grn__run *run;
         const grn__pin *pin = hub_pin(s, hub, p, &run);
@@ -429,7 +429,7 @@ static int for_hub_dofs(grn_sim *s, size_t h, int (*fn)(grn_sim *, size_t))
 
 static size_t hub_dof_count(const grn_sim *s, size_t h)
 {
-    const grn__hub *hub = &s->hubs[h];
+    const grn__hub *hub = &s->sleep.hubs[h];
     size_t n = hub->n_dofs;
     for (size_t p = 0; p < hub->n_pins; p++) {
         grn__run *run;
@@ -441,22 +441,22 @@ static size_t hub_dof_count(const grn_sim *s, size_t h)
 
 static void set_hub_awake(grn_sim *s, size_t h, int awake)
 {
-    grn__hub *hub = &s->hubs[h];
+    grn__hub *hub = &s->sleep.hubs[h];
     if (hub->awake == awake)
         return;
     hub->awake = awake;
     for (size_t p = 0; p < hub->n_pins; p++)
         hub_pin(s, hub, p, NULL)->awake = awake;
     if (awake)
-        s->n_hubs_asleep--;
+        s->sleep.n_hubs_asleep--;
     else
-        s->n_hubs_asleep++;
+        s->sleep.n_hubs_asleep++;
     windows_changed(s);
 }
 
 static int wake_hub_dof(grn_sim *s, size_t d)
 {
-    if (s->asleep[d])
+    if (s->sleep.asleep[d])
         wake(s, d);
     return GRN_OK;
 }
@@ -509,7 +509,7 @@ static int general_approaching(const grn_sim *s, size_t c)
 static int hub_contacts_apart(const grn_sim *s, const grn__hub *hub)
 {
     for (size_t g = 0; g < hub->n_general; g++) {
-        const size_t c = s->hub_general[hub->gen0 + g];
+        const size_t c = s->sleep.hub_general[hub->gen0 + g];
         double z;
         grn__kernel_overlaps(s, c, 1, &z);
         if ((z > s->z_open[c] && z > general_open_overlap(s, c)) || general_approaching(s, c))
@@ -561,11 +561,11 @@ static int pin_apart(const grn_sim *s, const grn__run *r, const grn__pin *p)
  * stepping would move its grains along straight lines (or leave them where
  * they are). */
 /* Nonzero for a loaded or driven dof (for_hub_dofs() stops there). */
-static int dof_restless(grn_sim *s, size_t d) { return s->restless[d]; }
+static int dof_restless(grn_sim *s, size_t d) { return s->loads.restless[d]; }
 
 static int hub_may_sleep(grn_sim *s, size_t h)
 {
-    const grn__hub *hub = &s->hubs[h];
+    const grn__hub *hub = &s->sleep.hubs[h];
     if (!hub_contacts_apart(s, hub) || for_hub_dofs(s, h, dof_restless) != 0)
         return 0;
     for (size_t p = 0; p < hub->n_pins; p++) {
@@ -581,7 +581,7 @@ static int hub_may_sleep(grn_sim *s, size_t h)
  * and go to sleep once. */
 static int put_hub_dof_to_sleep(grn_sim *s, size_t d)
 {
-    return s->asleep[d] ? GRN_OK : put_to_sleep(s, d);
+    return s->sleep.asleep[d] ? GRN_OK : put_to_sleep(s, d);
 }
 
 /* Put hub h to sleep if it may: its pins step aside (asleep), so that
@@ -602,16 +602,16 @@ static int settle_hub(grn_sim *s, size_t h)
 
 void grn__sleep_forget(grn_sim *s)
 {
-    for (size_t h = 0; h < s->n_hubs; h++)
+    for (size_t h = 0; h < s->sleep.n_hubs; h++)
         set_hub_awake(s, h, 1);
-    memset(s->asleep, 0, s->n_dof);
-    s->n_flyers = 0;
-    s->sleep_ke = 0.0;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        s->runs[r].win[0] = (grn__window){0, s->runs[r].count};
-        s->runs[r].n_win = 1;
+    memset(s->sleep.asleep, 0, s->n_dof);
+    s->sleep.n_flyers = 0;
+    s->sleep.sleep_ke = 0.0;
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        s->plan.runs[r].win[0] = (grn__window){0, s->plan.runs[r].count};
+        s->plan.runs[r].n_win = 1;
     }
-    s->carve_pending = 1; /* the first look splits the windows around quiet stretches */
+    s->sleep.carve_pending = 1; /* the first look splits the windows around quiet stretches */
     windows_changed(s);
 }
 
@@ -704,7 +704,7 @@ static void wake_into_window(grn_sim *s, grn__run *r, size_t k)
 static GRN_NOINLINE void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t grain)
 {
     if (run_overlap(s, r, k) > open_overlap(s, r, k))
-        s->late_wakes++;
+        s->sleep.late_wakes++;
     wake_into_window(s, r, grain);
 }
 
@@ -714,19 +714,19 @@ static GRN_NOINLINE void wake_behind(grn_sim *s, grn__run *r, size_t k, size_t g
 static void build_edges(grn_sim *s)
 {
     size_t n = 0;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        const grn__run *run = &s->runs[r];
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        const grn__run *run = &s->plan.runs[r];
         size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++) {
             const size_t a = iv[2 * k], b = iv[2 * k + 1];
             if (a > 0)
-                s->edges[n++] = (grn__edge){r, a - 1, +1};
+                s->sleep.edges[n++] = (grn__edge){r, a - 1, +1};
             if (b < run->count)
-                s->edges[n++] = (grn__edge){r, b, -1};
+                s->sleep.edges[n++] = (grn__edge){r, b, -1};
         }
     }
-    s->n_edges = n;
-    s->edges_dirty = 0;
+    s->sleep.n_edges = n;
+    s->sleep.edges_dirty = 0;
 }
 
 /* may_close() with factor 1 for the contact of edge e of an axial run,
@@ -743,8 +743,8 @@ static GRN_ALWAYS_INLINE int axial_edge_may_close(const grn_sim *s, const grn__r
     const double q_lo = e->dir > 0 ? q_sleeper : s->q[d];
     const double q_hi = e->dir > 0 ? s->q[d + 1] : q_sleeper;
     const double z = run_z0(s, r, e->k0) + q_lo - q_hi;
-    const double a_load = s->n_ext_dofs ? fabs(s->f_ext[woke]) * s->im[woke] : 0.0;
-    const double a_woke = (s->last_a ? fabs(s->last_a[woke]) : 0.0) + a_load;
+    const double a_load = s->loads.n_ext_dofs ? fabs(s->loads.f_ext[woke]) * s->im[woke] : 0.0;
+    const double a_woke = (s->plan.last_a ? fabs(s->plan.last_a[woke]) : 0.0) + a_load;
     const double margin = WAKE_SPEED_FACTOR * h * (fabs(s->v[d]) + fabs(s->v[d + 1])) +
                           WAKE_ACCEL_FACTOR * h * h * a_woke;
     const double reach = z + margin;
@@ -756,10 +756,10 @@ static GRN_ALWAYS_INLINE int axial_edge_may_close(const grn_sim *s, const grn__r
  * on the axial model (one contact of reach) takes axial_edge_may_close(). */
 static int wake_one(grn_sim *s, double h)
 {
-    for (size_t k = 0; k < s->n_edges; k++) {
-        const grn__edge *e = &s->edges[k];
-        grn__run *r = &s->runs[e->run];
-        const int may = r->stride == 1 && s->reach == 1
+    for (size_t k = 0; k < s->sleep.n_edges; k++) {
+        const grn__edge *e = &s->sleep.edges[k];
+        grn__run *r = &s->plan.runs[e->run];
+        const int may = r->stride == 1 && s->sleep.reach == 1
                             ? axial_edge_may_close(s, r, e, h)
                             : reach_may_close(s, r, e->k0, e->dir, h, 1.0);
         if (may) {
@@ -775,7 +775,7 @@ static int wake_one(grn_sim *s, double h)
 void grn__sleep_wake_before_step(grn_sim *s, double h)
 {
     do {
-        if (s->edges_dirty)
+        if (s->sleep.edges_dirty)
             build_edges(s);
     } while (wake_one(s, h));
 }
@@ -790,7 +790,7 @@ static int may_sleep(const grn_sim *s, const grn__run *r, size_t k)
     if (pinned(r, k))
         return 0;
     for (size_t c = 0; c < r->stride; c++)
-        if (s->restless[run_dof(r, k) + c]) /* loaded or driven: never at rest */
+        if (s->loads.restless[run_dof(r, k) + c]) /* loaded or driven: never at rest */
             return 0;
     if (k > 0) {
         if (awake(r, k - 1)) {
@@ -920,21 +920,21 @@ static int settle_run(grn_sim *s, grn__run *r, int carve)
 
 int grn__sleep_settle(grn_sim *s)
 {
-    s->settle_countdown = SETTLE_EVERY;
-    const int carve = s->carve_pending;
-    s->carve_pending = 0;
+    s->sleep.settle_countdown = SETTLE_EVERY;
+    const int carve = s->sleep.carve_pending;
+    s->sleep.carve_pending = 0;
     /* settling only puts to sleep: with the lists up to date, what is
      * asleep now stays asleep, and only the listed parts are looked at */
-    const int listed = !s->ranges_dirty;
-    const size_t n_runs = listed ? s->n_active_runs : s->n_runs;
-    const size_t n_hubs = listed ? s->n_awake_hubs : s->n_hubs;
+    const int listed = !s->sleep.ranges_dirty;
+    const size_t n_runs = listed ? s->sleep.n_active_runs : s->plan.n_runs;
+    const size_t n_hubs = listed ? s->sleep.n_awake_hubs : s->sleep.n_hubs;
     for (size_t k = 0; k < n_runs; k++)
-        if (settle_run(s, &s->runs[listed ? s->active_runs[k] : k], carve) != GRN_OK)
+        if (settle_run(s, &s->plan.runs[listed ? s->sleep.active_runs[k] : k], carve) != GRN_OK)
             return GRN_ENOMEM;
     /* after the windows: a hub sleeps only when no window reaches its pins */
     for (size_t k = 0; k < n_hubs; k++) {
-        const size_t h = listed ? s->awake_hubs[k] : k;
-        if (s->hubs[h].awake && settle_hub(s, h) != GRN_OK)
+        const size_t h = listed ? s->sleep.awake_hubs[k] : k;
+        if (s->sleep.hubs[h].awake && settle_hub(s, h) != GRN_OK)
             return GRN_ENOMEM;
     }
     return GRN_OK;
@@ -942,7 +942,7 @@ int grn__sleep_settle(grn_sim *s)
 
 int grn__sleep_after_step(grn_sim *s)
 {
-    return --s->settle_countdown == 0 ? grn__sleep_settle(s) : GRN_OK;
+    return --s->sleep.settle_countdown == 0 ? grn__sleep_settle(s) : GRN_OK;
 }
 
 /* ---- state and ranges --------------------------------------------------------------- */
@@ -950,15 +950,15 @@ int grn__sleep_after_step(grn_sim *s)
 void grn__sleep_sync(grn_sim *s)
 {
     size_t kept = 0;
-    for (size_t k = 0; k < s->n_flyers; k++) {
-        size_t d = s->flyers[k];
-        if (s->asleep[d] != DOF_FLYING)
+    for (size_t k = 0; k < s->sleep.n_flyers; k++) {
+        size_t d = s->sleep.flyers[k];
+        if (s->sleep.asleep[d] != DOF_FLYING)
             continue;
         s->q[d] = position_now(s, d);
-        s->t_sleep[d] = s->t;
-        s->flyers[kept++] = d;
+        s->sleep.t_sleep[d] = s->t;
+        s->sleep.flyers[kept++] = d;
     }
-    s->n_flyers = kept;
+    s->sleep.n_flyers = kept;
 }
 
 static int cmp_range(const void *a, const void *b)
@@ -969,10 +969,10 @@ static int cmp_range(const void *a, const void *b)
 
 static int push_range(grn_sim *s, size_t *n, size_t begin, size_t end)
 {
-    if (grn__reserve((void **)&s->ranges, &s->cap_ranges, 2 * (*n + 1), sizeof(size_t)) != GRN_OK)
+    if (grn__reserve((void **)&s->sleep.ranges, &s->sleep.cap_ranges, 2 * (*n + 1), sizeof(size_t)) != GRN_OK)
         return GRN_ENOMEM;
-    s->ranges[2 * *n] = begin;
-    s->ranges[2 * *n + 1] = end;
+    s->sleep.ranges[2 * *n] = begin;
+    s->sleep.ranges[2 * *n + 1] = end;
     (*n)++;
     return GRN_OK;
 }
@@ -983,19 +983,19 @@ static int push_range(grn_sim *s, size_t *n, size_t begin, size_t end)
  * for a sleeping part of a network. */
 static void build_awake_lists(grn_sim *s)
 {
-    s->n_active_runs = s->n_awake_hubs = s->n_awake_junctions = 0;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        size_t *iv = s->run_iv + 2 * GRN_RUN_INTERVALS * r;
-        s->run_n_iv[r] = grn__run_intervals(&s->runs[r], iv);
-        if (s->run_n_iv[r] > 0)
-            s->active_runs[s->n_active_runs++] = r;
+    s->sleep.n_active_runs = s->sleep.n_awake_hubs = s->sleep.n_awake_junctions = 0;
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        size_t *iv = s->sleep.run_iv + 2 * GRN_RUN_INTERVALS * r;
+        s->sleep.run_n_iv[r] = grn__run_intervals(&s->plan.runs[r], iv);
+        if (s->sleep.run_n_iv[r] > 0)
+            s->sleep.active_runs[s->sleep.n_active_runs++] = r;
     }
-    for (size_t h = 0; h < s->n_hubs; h++)
-        if (s->hubs[h].awake)
-            s->awake_hubs[s->n_awake_hubs++] = h;
+    for (size_t h = 0; h < s->sleep.n_hubs; h++)
+        if (s->sleep.hubs[h].awake)
+            s->sleep.awake_hubs[s->sleep.n_awake_hubs++] = h;
     for (size_t k = 0; k < s->n_junctions; k++)
-        if (!s->asleep[s->dof0[s->junctions[k]]])
-            s->awake_junctions[s->n_awake_junctions++] = s->junctions[k];
+        if (!s->sleep.asleep[s->dof0[s->junctions[k]]])
+            s->sleep.awake_junctions[s->sleep.n_awake_junctions++] = s->junctions[k];
 }
 
 /* Sorted, merged list of the awake windows and the dofs outside runs, from
@@ -1004,55 +1004,55 @@ static int build_ranges(grn_sim *s)
 {
     build_awake_lists(s);
     size_t n = 0;
-    for (size_t a = 0; a < s->n_active_runs; a++) {
-        const size_t r = s->active_runs[a];
-        const size_t *iv = s->run_iv + 2 * GRN_RUN_INTERVALS * r;
-        for (size_t k = 0; k < s->run_n_iv[r]; k++)
-            if (push_range(s, &n, run_dof(&s->runs[r], iv[2 * k]),
-                           run_dof(&s->runs[r], iv[2 * k + 1] + 1)) != GRN_OK)
+    for (size_t a = 0; a < s->sleep.n_active_runs; a++) {
+        const size_t r = s->sleep.active_runs[a];
+        const size_t *iv = s->sleep.run_iv + 2 * GRN_RUN_INTERVALS * r;
+        for (size_t k = 0; k < s->sleep.run_n_iv[r]; k++)
+            if (push_range(s, &n, run_dof(&s->plan.runs[r], iv[2 * k]),
+                           run_dof(&s->plan.runs[r], iv[2 * k + 1] + 1)) != GRN_OK)
                 return GRN_ENOMEM;
     }
-    for (size_t a = 0; a < s->n_awake_hubs; a++) {
-        const grn__hub *hub = &s->hubs[s->awake_hubs[a]];
+    for (size_t a = 0; a < s->sleep.n_awake_hubs; a++) {
+        const grn__hub *hub = &s->sleep.hubs[s->sleep.awake_hubs[a]];
         for (size_t k = 0; k < hub->n_dofs; k++) {
-            const size_t d = s->hub_dofs[hub->dof0 + k];
+            const size_t d = s->sleep.hub_dofs[hub->dof0 + k];
             if (push_range(s, &n, d, d + 1) != GRN_OK)
                 return GRN_ENOMEM;
         }
     }
-    qsort(s->ranges, n, 2 * sizeof(size_t), cmp_range);
+    qsort(s->sleep.ranges, n, 2 * sizeof(size_t), cmp_range);
     size_t m = 0;
     for (size_t k = 0; k < n; k++) {
-        if (m > 0 && s->ranges[2 * k] <= s->ranges[2 * m - 1]) {
-            if (s->ranges[2 * k + 1] > s->ranges[2 * m - 1])
-                s->ranges[2 * m - 1] = s->ranges[2 * k + 1];
+        if (m > 0 && s->sleep.ranges[2 * k] <= s->sleep.ranges[2 * m - 1]) {
+            if (s->sleep.ranges[2 * k + 1] > s->sleep.ranges[2 * m - 1])
+                s->sleep.ranges[2 * m - 1] = s->sleep.ranges[2 * k + 1];
             continue;
         }
-        s->ranges[2 * m] = s->ranges[2 * k];
-        s->ranges[2 * m + 1] = s->ranges[2 * k + 1];
+        s->sleep.ranges[2 * m] = s->sleep.ranges[2 * k];
+        s->sleep.ranges[2 * m + 1] = s->sleep.ranges[2 * k + 1];
         m++;
     }
-    s->n_ranges = m;
-    s->ranges_dirty = 0;
+    s->sleep.n_ranges = m;
+    s->sleep.ranges_dirty = 0;
     return GRN_OK;
 }
 
 int grn__sleep_ranges(grn_sim *s, size_t *n_ranges, const size_t **ranges)
 {
-    if (s->ranges_dirty && build_ranges(s) != GRN_OK)
+    if (s->sleep.ranges_dirty && build_ranges(s) != GRN_OK)
         return GRN_ENOMEM;
-    *n_ranges = s->n_ranges;
-    *ranges = s->ranges;
+    *n_ranges = s->sleep.n_ranges;
+    *ranges = s->sleep.ranges;
     return GRN_OK;
 }
 
 size_t grn__sleep_awake_count(const grn_sim *s)
 {
     size_t n = 0;
-    for (size_t h = 0; h < s->n_hubs; h++)
-        n += s->hubs[h].awake ? s->hubs[h].n_dofs : 0;
-    for (size_t r = 0; r < s->n_runs; r++) {
-        const grn__run *run = &s->runs[r];
+    for (size_t h = 0; h < s->sleep.n_hubs; h++)
+        n += s->sleep.hubs[h].awake ? s->sleep.hubs[h].n_dofs : 0;
+    for (size_t r = 0; r < s->plan.n_runs; r++) {
+        const grn__run *run = &s->plan.runs[r];
         size_t iv[2 * GRN_RUN_INTERVALS], n_iv = grn__run_intervals(run, iv);
         for (size_t k = 0; k < n_iv; k++) {
             /* an end grain an earlier run also writes is counted there */

@@ -138,8 +138,8 @@ static void chain_against_dense(const grn_network *net, double dt, double t_end,
                 fail_msg("%s: %zu dofs awake at %g s", type->name, awake_now(sleepy), t);
         }
         assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
-        if (sleepy->late_wakes != 0)
-            fail_msg("%s: %llu late wakes", type->name, sleepy->late_wakes);
+        if (sleepy->sleep.late_wakes != 0)
+            fail_msg("%s: %llu late wakes", type->name, sleepy->sleep.late_wakes);
         grn_sim_destroy(dense);
         grn_sim_destroy(sleepy);
     }
@@ -201,8 +201,8 @@ static void test_quiet_junction_sleeps(void **state)
     assert_int_equal(grn_sim_advance_to(sy, 90e-6), GRN_OK);
     assert_int_equal(grn_sim_awake_count(sy, &awake_y), GRN_OK);
     assert_true(awake_y >= 8); /* junction (2 dofs) and two pinned grains per chain */
-    if (sy->late_wakes != 0)
-        fail_msg("%llu late wakes", sy->late_wakes);
+    if (sy->sleep.late_wakes != 0)
+        fail_msg("%llu late wakes", sy->sleep.late_wakes);
     grn_sim_destroy(sy);
     grn_sim_destroy(sc);
     grn_network_destroy(y);
@@ -273,8 +273,8 @@ static void check_y_scenes(grn_model model, double alpha)
         double dv_nudge, du_nudge;
         state_difference(dense, nudged, &dv_nudge, &du_nudge);
         assert_same_state(dense, sleepy, t_end / dt, dv_nudge, du_nudge);
-        if (sleepy->late_wakes != 0)
-            fail_msg("scene %d: %llu late wakes", (int)scenes[k], sleepy->late_wakes);
+        if (sleepy->sleep.late_wakes != 0)
+            fail_msg("scene %d: %llu late wakes", (int)scenes[k], sleepy->sleep.late_wakes);
         double e1, e2;
         assert_int_equal(grn_probe_energy_error(dense, &e1), GRN_OK);
         assert_int_equal(grn_probe_energy_error(sleepy, &e2), GRN_OK);
@@ -317,7 +317,7 @@ static void check_hertz_loops_agree(grn_model model, size_t n, unsigned long lon
     grn_network *net = make_chain(n);
     grn_sim *sims[2] = {make_model_sim(net, model, grn_integrator_verlet, 1e-9, 0),
                         make_model_sim(net, model, grn_integrator_verlet, 1e-9, 1)};
-    sims[0]->vector_doubles = 2;
+    sims[0]->plan.vector_doubles = 2;
     for (size_t g = 0; g < n; g++) {
         /* the end contacts pressed by 5e-7 m, so that no end grain flies off */
         const size_t inner = g == 0 ? 1 : g == n - 1 ? n - 2 : g;
@@ -344,7 +344,7 @@ static void check_hertz_loops_agree(grn_model model, size_t n, unsigned long lon
         assert_memory_equal(u[0], u[1], sizeof u[0]);
         assert_memory_equal(v[0], v[1], sizeof v[0]);
     }
-    assert_memory_equal(sims[0]->last_a, sims[1]->last_a, awake * sizeof(double));
+    assert_memory_equal(sims[0]->plan.last_a, sims[1]->plan.last_a, awake * sizeof(double));
     grn_sim_destroy(sims[0]);
     grn_sim_destroy(sims[1]);
     grn_network_destroy(net);
@@ -549,8 +549,8 @@ static void runs_against_dense(grn_sim *sims[3], double dt, double t_end, int ca
     double dv_nudge, du_nudge;
     state_difference(sims[0], sims[2], &dv_nudge, &du_nudge);
     assert_same_state(sims[0], sims[1], t_end / dt, dv_nudge, du_nudge);
-    if (sims[1]->late_wakes != 0)
-        fail_msg("%llu late wakes", sims[1]->late_wakes);
+    if (sims[1]->sleep.late_wakes != 0)
+        fail_msg("%llu late wakes", sims[1]->sleep.late_wakes);
     for (int k = 0; k < 3; k++)
         grn_sim_destroy(sims[k]);
 }
@@ -665,8 +665,8 @@ static void test_chain_between_two_junctions_sleeps(void **state)
 static size_t awake_hubs(const grn_sim *sim)
 {
     size_t n = 0;
-    for (size_t h = 0; h < sim->n_hubs; h++)
-        n += sim->hubs[h].awake != 0;
+    for (size_t h = 0; h < sim->sleep.n_hubs; h++)
+        n += sim->sleep.hubs[h].awake != 0;
     return n;
 }
 
@@ -688,7 +688,7 @@ static void test_hubs_wake_one_by_one(void **state)
     (void)state;
     grn_network *net = make_zigzag(4, 30);
     grn_sim *sim = make_sim(net, grn_integrator_verlet, 1e-9, 1);
-    assert_int_equal(sim->n_hubs, 3);
+    assert_int_equal(sim->sleep.n_hubs, 3);
     size_t junction[3];
     for (size_t c = 0; c < 3; c++) {
         assert_int_equal(grn_chain_grain(net, c, 30, &junction[c]), GRN_OK);
@@ -747,7 +747,7 @@ static void test_still_junction_sleeps(void **state)
         assert_int_equal(grn_sim_velocity(sims[k], 10, vk), GRN_OK);
         assert_true(uk[0] == u[0] && uk[1] == u[1] && vk[0] == v[0] && vk[1] == v[1]);
     }
-    assert_int_equal(sims[1]->n_hubs, 1);
+    assert_int_equal(sims[1]->sleep.n_hubs, 1);
     assert_int_equal(awake_hubs(sims[1]), 0);
     assert_int_equal(awake_now(sims[1]), 0);
     for (int k = 0; k < 2; k++)
@@ -874,12 +874,12 @@ static void test_shared_grain_sleeps_once(void **state)
         assert_int_equal(grn_sim_advance_to(sims[k], 0.2e-3), GRN_OK);
         assert_int_equal(grn_probe_energy_error(sims[k], &e[k]), GRN_OK);
     }
-    assert_int_equal(sims[1]->n_runs, 2);
-    assert_int_equal(sims[1]->n_hubs, 1);
+    assert_int_equal(sims[1]->plan.n_runs, 2);
+    assert_int_equal(sims[1]->sleep.n_hubs, 1);
     assert_int_equal(awake_hubs(sims[1]), 0);
     size_t listed = 0;
-    for (size_t k = 0; k < sims[1]->n_flyers; k++)
-        listed += sims[1]->flyers[k] == sims[1]->dof0[end - 1];
+    for (size_t k = 0; k < sims[1]->sleep.n_flyers; k++)
+        listed += sims[1]->sleep.flyers[k] == sims[1]->dof0[end - 1];
     assert_int_equal(listed, 1);
     assert_true(grain_speed(sims[0], end) > 0.5 * VIMP); /* thrown off */
     assert_true(fabs(e[0] - e[1]) <= 1e-12);
@@ -905,7 +905,7 @@ static void test_side_chains_pin_only_their_grains(void **state)
     const size_t at[] = {10, 20, 30, 40};
     grn_network *net = make_comb(50, at, 4, 8);
     grn_sim *sim = make_model_sim(net, GRN_MODEL_PLANAR, grn_integrator_verlet, 1e-9, 1);
-    const grn__run *main_run = &sim->runs[0];
+    const grn__run *main_run = &sim->plan.runs[0];
     assert_int_equal(main_run->count, 49);
     assert_int_equal(main_run->n_pins, 3);
     const size_t want[3][2] = {{8, 10}, {18, 20}, {28, 40}}; /* run grain = chain grain - 1 */
@@ -963,7 +963,7 @@ static void test_disturbance_crosses_a_junction_within_a_step(void **state)
                 grn_sim *dense = make_model_sim(net, models[m], type, steps[h], 0);
                 grn_sim *sleepy = make_model_sim(net, models[m], type, steps[h], 1);
                 grn_sim *nudged = make_model_sim(net, models[m], type, steps[h], 0);
-                assert_int_equal(sleepy->runs[1].pins[0].hi, sleepy->reach);
+                assert_int_equal(sleepy->plan.runs[1].pins[0].hi, sleepy->sleep.reach);
                 assert_int_equal(grn_sim_set_velocity(dense, 1, kick), GRN_OK);
                 assert_int_equal(grn_sim_set_velocity(sleepy, 1, kick), GRN_OK);
                 assert_int_equal(grn_sim_set_velocity(nudged, 1, kick), GRN_OK);
@@ -976,9 +976,9 @@ static void test_disturbance_crosses_a_junction_within_a_step(void **state)
                 if (type->flags & GRN_INTEGRATOR_ADAPTIVE)
                     dv_nudge = du_nudge = 0.0; /* a nudge changes its step sequence */
                 assert_same_state(dense, sleepy, t_end / steps[h], dv_nudge, du_nudge);
-                if (sleepy->late_wakes != 0)
+                if (sleepy->sleep.late_wakes != 0)
                     fail_msg("%s, model %d, dt %g: %llu late wakes", type->name, (int)models[m],
-                             steps[h], sleepy->late_wakes);
+                             steps[h], sleepy->sleep.late_wakes);
                 grn_sim_destroy(dense);
                 grn_sim_destroy(sleepy);
                 grn_sim_destroy(nudged);
@@ -1015,8 +1015,8 @@ static void test_pressed_grain_at_rest_keeps_its_neighbour_awake(void **state)
     for (int k = 0; k < 2; k++)
         assert_int_equal(grn_sim_advance_to(sims[k], t_end), GRN_OK);
     assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
-    if (sleepy->late_wakes != 0)
-        fail_msg("%llu late wakes", sleepy->late_wakes);
+    if (sleepy->sleep.late_wakes != 0)
+        fail_msg("%llu late wakes", sleepy->sleep.late_wakes);
     grn_sim_destroy(dense);
     grn_sim_destroy(sleepy);
     grn_network_destroy(net);
@@ -1062,8 +1062,8 @@ static void check_flight_into_a_sleeper(const grn_integrator_type *type)
         assert_int_equal(grn_sim_advance_to(sims[k], t_end), GRN_OK);
     assert_true(tu_vx(dense, 2) > 0.5 * VIMP); /* the collision has happened */
     assert_same_state(dense, sleepy, t_end / dt, 0.0, 0.0);
-    if (sleepy->late_wakes != 0)
-        fail_msg("%s: %llu late wakes", type->name, sleepy->late_wakes);
+    if (sleepy->sleep.late_wakes != 0)
+        fail_msg("%s: %llu late wakes", type->name, sleepy->sleep.late_wakes);
     grn_sim_destroy(dense);
     grn_sim_destroy(sleepy);
     grn_network_destroy(net);
@@ -1113,8 +1113,8 @@ static void test_understated_reach_shows_as_late_wakes(void **state)
     const double kick[2] = {VIMP, 0.0};
     assert_int_equal(grn_sim_set_velocity(sleepy, 1, kick), GRN_OK);
     assert_int_equal(grn_sim_advance_to(sleepy, 300e-6), GRN_OK);
-    print_message("    reach understated: %llu late wakes\n", sleepy->late_wakes);
-    assert_true(sleepy->late_wakes > 0);
+    print_message("    reach understated: %llu late wakes\n", sleepy->sleep.late_wakes);
+    assert_true(sleepy->sleep.late_wakes > 0);
     grn_sim_destroy(sleepy);
     grn_network_destroy(net);
 }

@@ -129,9 +129,9 @@ static size_t check_on_path(const path *p, const grn_sim *sim)
 {
     size_t awake;
     assert_ok(grn_sim_awake_count(sim, &awake));
-    assert_int_equal(sim->n_runs, p->contacts == GENERAL ? 0 : 1);
+    assert_int_equal(sim->plan.n_runs, p->contacts == GENERAL ? 0 : 1);
     if (p->contacts == RUN && !p->sleep && p->model == GRN_MODEL_AXIAL && p->vector_doubles < 8)
-        assert_false(sim->runs[0].mostly_closed);
+        assert_false(sim->plan.runs[0].mostly_closed);
     return awake;
 }
 
@@ -155,7 +155,7 @@ static void check_path(const path *p)
     grn_sim *sim = NULL;
     assert_ok(grn_sim_create(&sim, net, &o));
     if (p->vector_doubles)
-        sim->vector_doubles = p->vector_doubles;
+        sim->plan.vector_doubles = p->vector_doubles;
     const double v0[2] = {-V_IMP * cos(ANGLE), -V_IMP * sin(ANGLE)};
     assert_ok(grn_sim_set_velocity(sim, N_GRAINS - 1, v0));
     const double e0 = 0.5 * TU_MASS * V_IMP * V_IMP, p0 = TU_MASS * V_IMP;
