@@ -168,6 +168,13 @@ static int powers_recordable(const grn_sim *s)
     return 1;
 }
 
+void grn__kernel_free(grn__plan *plan)
+{
+    free(plan->runs);
+    free(plan->general);
+    free(plan->zero_dofs);
+}
+
 int grn__kernel_plan(grn_sim *s)
 {
     size_t nc = s->n_contacts ? s->n_contacts : 1;

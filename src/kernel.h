@@ -12,6 +12,9 @@
  * Needs the sim's grains, dofs and contacts set up. GRN_OK or GRN_ENOMEM. */
 int grn__kernel_plan(grn_sim *sim);
 
+/* Free what grn__kernel_plan() allocated (the struct itself is the sim's). */
+void grn__kernel_free(grn__plan *plan);
+
 /* a = accelerations at displacements q and velocities v (which only the
  * dissipative laws read). */
 void grn__kernel_accel(grn_sim *sim, const double *q, const double *v, double *a);

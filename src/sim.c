@@ -480,17 +480,15 @@ void grn_sim_destroy(grn_sim *s)
     grn__loads_free(s);
     for (size_t r = 0; r < s->n_regions && s->region_grains; r++)
         free(s->region_grains[r]);
+    grn__kernel_free(&s->plan);
+    grn__sleep_free(&s->sleep);
     void *arrays[] = {s->mass, s->radius, s->ref, s->axis, s->dof0, s->ndof,
                       s->junction_flag, s->q, s->v, s->im, s->ci, s->cj, s->claw, s->z0,
-                      s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws, s->plan.runs,
-                      s->plan.general, s->plan.zero_dofs, s->region_n, s->region_grains,
-                      s->chain_first, s->chain_n, s->chain_axis, s->junctions, s->ws,
-                      s->sleep.t_sleep, s->sleep.asleep, s->sleep.flyers, s->sleep.ranges, s->sleep.edges,
-                      s->sleep.hubs, s->sleep.hub_dofs, s->sleep.hub_general, s->sleep.hub_pins, s->sleep.active_runs,
-                      s->sleep.awake_hubs, s->sleep.awake_junctions, s->sleep.run_iv, s->sleep.run_n_iv,
-                      s->kinematic, s->wall, s->linear_contact, s->kin_dofs, s->kin_contacts,
-                      s->ledger.contact_dissipated, s->ledger.hot_power, s->ledger.hot_contacts,
-                      s->ledger.rec_power, s->ledger.rec_contacts};
+                      s->z_open, s->normal, s->rest_len, s->gdof, s->gcoef, s->laws,
+                      s->region_n, s->region_grains, s->chain_first, s->chain_n, s->chain_axis,
+                      s->junctions, s->ws, s->kinematic, s->wall, s->linear_contact, s->kin_dofs,
+                      s->kin_contacts, s->ledger.contact_dissipated, s->ledger.hot_power,
+                      s->ledger.hot_contacts, s->ledger.rec_power, s->ledger.rec_contacts};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(arrays[k]);
     free(s);

@@ -1064,3 +1064,12 @@ size_t grn__sleep_awake_count(const grn_sim *s)
     }
     return n;
 }
+
+void grn__sleep_free(grn__sleep *sl)
+{
+    void *arrays[] = {sl->t_sleep, sl->asleep, sl->flyers, sl->ranges, sl->edges,
+                      sl->hubs, sl->hub_dofs, sl->hub_general, sl->hub_pins, sl->active_runs,
+                      sl->awake_hubs, sl->awake_junctions, sl->run_iv, sl->run_n_iv};
+    for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
+        free(arrays[k]);
+}

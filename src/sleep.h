@@ -31,6 +31,9 @@ int grn__sleep_after_step(grn_sim *sim);
  * of size h. */
 void grn__sleep_wake_before_step(grn_sim *sim, double h);
 
+/* Free the bookkeeping's arrays (the struct itself is the sim's). */
+void grn__sleep_free(grn__sleep *sleep);
+
 /* Bring the positions of sleeping dofs in free flight up to the current
  * time, so that the state arrays hold the exact state. */
 void grn__sleep_sync(grn_sim *sim);
