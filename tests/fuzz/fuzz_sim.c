@@ -8,7 +8,9 @@
  * are refused; a failed call writes no output; an accepted state reads back;
  * a successful call leaves a finite state and a time that did not go back;
  * after GRN_EUNSTABLE nothing but a reset succeeds; energies are finite,
- * non-negative and add up; advance_to lands exactly on its target.
+ * non-negative and add up; advance_to lands exactly on its target; an
+ * event search's hit lies in the step that ends now; an observer is called
+ * once per stride steps or up to its stop.
  */
 #include "fuzz_check.h"
 #include "fuzz_input.h"
@@ -276,6 +278,112 @@ static void op_advance_to_peak(fuzz_input *in, sim_run *run)
     if (rc == GRN_EUNSTABLE)
         run->unstable = 1;
     spend(run, 200);
+}
+
+/* A user event function: grain 0's displacement along x minus a level. */
+static double fuzz_user_g(void *ctx, const grn_sim *sim)
+{
+    double u[2] = {0.0, 0.0};
+    grn_sim_displacement(sim, 0, u);
+    return u[0] - *(const double *)ctx;
+}
+
+/* An event search of one or two fuzzed events: documented statuses; on
+ * success the hit lies in its step, which ends now, and after the call's
+ * start; on failure the hit is untouched. */
+static void op_advance_to_event(fuzz_input *in, sim_run *run)
+{
+    grn_event ev[2] = {GRN_EVENT_INIT, GRN_EVENT_INIT};
+    double levels[2];
+    const size_t n = 1 + (fuzz_byte(in) & 1);
+    for (size_t k = 0; k < n; k++) {
+        const uint8_t b = fuzz_byte(in);
+        ev[k].kind = (grn_event_kind)(b % 6); /* 5: an unknown kind */
+        const size_t count = ev[k].kind == GRN_EVENT_SPEED_MAX ? run->n_grains
+                             : ev[k].kind == GRN_EVENT_REGION_ENERGY ? run->network.n_regions
+                                                                     : run->network.n_contacts;
+        ev[k].index = fuzz_index(in, count + 1);
+        levels[k] = (b & 0x40) ? fuzz_double(in, 1e-6) : 0.0;
+        ev[k].level = levels[k];
+        ev[k].direction = (int)(fuzz_byte(in) % 4) - 1; /* 2: refused */
+        if (ev[k].kind == GRN_EVENT_USER && !(b & 0x80)) {
+            ev[k].g = fuzz_user_g;
+            ev[k].ctx = &levels[k];
+        }
+        if ((b & 0x38) == 0x38)
+            ev[k].struct_size = 1;
+    }
+    const uint8_t flags = fuzz_byte(in);
+    double t_limit = flags < 8 ? fuzz_double(in, 1e-6)
+                               : run->t0 + run->dt * (double)(1 + fuzz_byte(in) % 100);
+    if (isfinite(t_limit) && (t_limit - run->t0) / run->dt > (double)run->budget)
+        t_limit = run->t0 + run->dt;
+    grn_event_hit hit = {0, FUZZ_UNSET, FUZZ_UNSET, {FUZZ_UNSET, FUZZ_UNSET}};
+    const int rc = grn_sim_advance_to_event(run->sim, n, ev, t_limit, &hit);
+    FUZZ_EXPECT("grn_sim_advance_to_event", rc, GRN_OK, GRN_EINVAL, GRN_EVERSION, GRN_ERANGE,
+                GRN_ENOEVENT, GRN_EUNSTABLE, GRN_ENOMEM);
+    double t1;
+    grn_sim_time(run->sim, &t1);
+    if (rc == GRN_OK) {
+        if (run->unstable)
+            fuzz_fail("grn_sim_advance_to_event = GRN_OK on an unstable simulation");
+        if (hit.event >= n || !(hit.t_step[0] <= hit.t && hit.t <= hit.t_step[1]) ||
+            hit.t_step[1] != t1 || hit.t_step[0] < run->t0 || !isfinite(hit.value))
+            fuzz_fail("grn_sim_advance_to_event: hit %zu at %.17g in [%.17g, %.17g], now %.17g, "
+                      "value %g",
+                      hit.event, hit.t, hit.t_step[0], hit.t_step[1], t1, hit.value);
+        check_finite_state(run, "grn_sim_advance_to_event");
+    } else if (hit.t != FUZZ_UNSET || hit.value != FUZZ_UNSET) {
+        fuzz_fail("grn_sim_advance_to_event wrote its hit on failure");
+    }
+    if (rc == GRN_ENOEVENT && t1 != t_limit)
+        fuzz_fail("grn_sim_advance_to_event = GRN_ENOEVENT at %.17g, not at t_limit %.17g", t1,
+                  t_limit);
+    if (rc == GRN_EUNSTABLE)
+        run->unstable = 1;
+    spend(run, 100);
+}
+
+/* An observer of a stepping call: called once per stride steps, or up to
+ * its stop. */
+typedef struct fuzz_observer {
+    unsigned long long calls, stop_at;
+} fuzz_observer;
+
+static int fuzz_observe(void *ctx, const grn_sim *sim)
+{
+    (void)sim;
+    fuzz_observer *o = ctx;
+    return ++o->calls == o->stop_at ? GRN_OBSERVER_STOP : GRN_OK;
+}
+
+static void op_observe(fuzz_input *in, sim_run *run)
+{
+    fuzz_observer o = {0, fuzz_byte(in) % 8};
+    grn_observer spec = GRN_OBSERVER_INIT;
+    spec.step = fuzz_observe;
+    spec.ctx = &o;
+    spec.stride = fuzz_byte(in) % 5; /* 0: refused */
+    size_t id;
+    int rc = grn_sim_add_observer(run->sim, &spec, &id);
+    FUZZ_EXPECT("grn_sim_add_observer", rc, GRN_OK, GRN_EINVAL, GRN_ENOMEM);
+    if (rc != GRN_OK)
+        return;
+    const unsigned long long steps = 1 + fuzz_byte(in) % 40;
+    rc = grn_sim_step(run->sim, steps);
+    FUZZ_EXPECT("grn_sim_step", rc, GRN_OK, GRN_EUNSTABLE, GRN_ENOMEM);
+    if (rc == GRN_OK) {
+        const unsigned long long due = steps / spec.stride;
+        const unsigned long long want = o.stop_at && o.stop_at <= due ? o.stop_at : due;
+        if (o.calls != want)
+            fuzz_fail("an observer of stride %zu, stop at %llu, was called %llu times in %llu steps",
+                      spec.stride, o.stop_at, o.calls, steps);
+    }
+    if (rc == GRN_EUNSTABLE)
+        run->unstable = 1;
+    if (grn_sim_remove_observer(run->sim, id) != GRN_OK)
+        fuzz_fail("grn_sim_remove_observer failed on an attached observer");
+    spend(run, steps);
 }
 
 static void op_set_dt(fuzz_input *in, sim_run *run)
@@ -595,6 +703,7 @@ static void run_call(fuzz_input *in, sim_run *run)
     case 12: op_getters(in, run); break;
     case 13: op_strike_chain(in, run); break;
     case 14: op_strike_yjunction(in, run); break;
+    case 15: (fuzz_byte(in) & 1) ? op_advance_to_event(in, run) : op_observe(in, run); break;
     case 16: op_load(in, run); break;
     case 17: op_drive(in, run); break;
     case 18: op_ledger(in, run); break;
