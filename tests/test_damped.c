@@ -499,19 +499,33 @@ static void test_region_ledger_splits_contacts_in_halves(void **state)
     }
     assert_ok(grn_network_add_region(net, "odd", 30, odd, &ro));
     assert_ok(grn_network_add_region(net, "even", 30, even, &re));
-    grn_sim *sim = tu_sim(net, 1e-9, GRN_MODEL_AXIAL);
-    assert_ok(grn_sim_strike_chain(sim, 0, 1.0));
-    assert_ok(grn_sim_advance_to(sim, 30e-6));
-    grn_ledger lo, le;
-    double e_odd;
-    assert_ok(grn_probe_region_ledger(sim, ro, &lo));
-    assert_ok(grn_probe_region_ledger(sim, re, &le));
-    assert_ok(grn_probe_region_energy(sim, ro, &e_odd));
-    print_message("odd/even regions: D %.12e and %.12e\n", lo.dissipated, le.dissipated);
-    assert_true(lo.dissipated > 0.0);
-    assert_rel(lo.dissipated, le.dissipated, 1e-12);
-    assert_rel(lo.kinetic + lo.elastic, e_odd, 1e-12);
-    grn_sim_destroy(sim);
+    /* Verlet takes the powers its force loop recorded, rk4 the ledger's own
+     * pass over the contacts: both split and add up the same way */
+    const grn_integrator_type *methods[2] = {grn_integrator_verlet, grn_integrator_rk4};
+    for (int m = 0; m < 2; m++) {
+        grn_sim_options o = GRN_SIM_OPTIONS_INIT;
+        o.dt = 1e-9;
+        o.integrator = methods[m];
+        grn_sim *sim = NULL;
+        assert_ok(grn_sim_create(&sim, net, &o));
+        assert_ok(grn_sim_strike_chain(sim, 0, 1.0));
+        assert_ok(grn_sim_advance_to(sim, 30e-6));
+        grn_ledger lo, le, all;
+        double e_odd;
+        assert_ok(grn_probe_region_ledger(sim, ro, &lo));
+        assert_ok(grn_probe_region_ledger(sim, re, &le));
+        assert_ok(grn_sim_ledger(sim, &all));
+        assert_ok(grn_probe_region_energy(sim, ro, &e_odd));
+        print_message("%s: odd/even regions: D %.12e and %.12e of %.12e\n", methods[m]->name,
+                      lo.dissipated, le.dissipated, all.dissipated);
+        assert_true(lo.dissipated > 0.0);
+        assert_rel(lo.dissipated, le.dissipated, 1e-12);
+        /* the contacts' entries add up to the whole ledger's trapezoid (the
+         * same sums in another order) */
+        assert_rel(lo.dissipated + le.dissipated, all.dissipated, 1e-12);
+        assert_rel(lo.kinetic + lo.elastic, e_odd, 1e-12);
+        grn_sim_destroy(sim);
+    }
     grn_network_destroy(net);
 }
 
