@@ -86,7 +86,7 @@ says()
 }
 
 programs="ydiode solitary_wave quasiparticle_table work_precision bench_chain bench_sleep restitution"
-programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer"
+programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission"
 for program in $programs; do
     [ -x "$(path "$program")" ] || die "$program was not built"
     help "$program"
@@ -126,6 +126,37 @@ run 0 restitution --law tsuji --e 0.8 --csv
     die "restitution --csv: header $(head -n 1 "$out")"
 awk -F, 'NR == 2 { e = $3 + 0; if (e < 0.79999 || e > 0.80001) exit 1 }' "$out" ||
     die "restitution --law tsuji --e 0.8: e $(sed -n 2p "$out" | cut -d, -f3)"
+
+# ---- spectrum, transmission -------------------------------------------------------
+refused spectrum --n 0
+says "--n '0'" "whole number from 1 to 1e5"
+refused spectrum --F0 -1
+says "--F0 '-1'" "newtons > 0"
+refused spectrum --mass-ratio 0
+says "--mass-ratio '0'" "> 0"
+refused spectrum --nu 0.5
+says "--nu '0.5'" "(-1, 0.5)"
+refused spectrum --d
+says "--d needs a value"
+run 0 spectrum --csv --n 5
+[ "$(head -n 1 "$out")" = "mode,omega_rad_s" ] || die "spectrum --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 6 ] || die "spectrum --csv --n 5: not one row per mode"
+sort -t, -k2,2g -c <(tail -n +2 "$out") || die "spectrum --csv: modes not in increasing frequency"
+refused transmission --method fem
+says "--method 'fem'" "linear or time"
+refused transmission --omega-ratio 0
+says "--omega-ratio '0'" "> 0"
+refused transmission --amplitude nan
+says "--amplitude 'nan'" "> 0"
+refused transmission --n 1.5
+says "--n '1.5'" "whole number"
+run 0 transmission --csv --n 10 --omega-ratio 1.5
+[ "$(head -n 1 "$out")" = "grain,amplitude_m,phase_rad" ] || die "transmission --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 12 ] || die "transmission --csv --n 10: not one row per grain 0..10"
+run 0 transmission --csv --n 10 --omega-ratio 1.5 --method time
+[ "$(wc -l <"$out")" -eq 12 ] || die "transmission --method time --csv: not one row per grain"
+failed transmission --n 2 --omega-ratio 0.30901699437494745 --method time
+says "from a mode of the chain" "--method linear answers"
 
 # ---- ydiode ----------------------------------------------------------------------
 refused ydiode extra
