@@ -68,12 +68,13 @@ typedef struct options {
     "grain, kappa = 2 arccosh(omega/omega_c) (docs/precompressed.md).\n"                     \
     "\n"                                                                                     \
     "--method linear solves the chain of springs in the frequency domain. --method time\n"  \
-    "runs the nonlinear Hertz chain from its static equilibrium, the drive's amplitude\n"   \
-    "growing smoothly over at least 100 periods, and fits the component at omega over at\n" \
-    "least the next 200 periods (Hann window, the library's DFT); both spans grow as\n"     \
-    "1/delta omega near a mode of the chain (delta omega the distance to it) and a drive\n" \
-    "that would need more than 20000 periods fails. The two agree when a is small next\n"   \
-    "to delta0; a resonance (omega one of the chain's modes) has no linear answer.\n"      \
+    "runs the nonlinear Hertz chain from its static equilibrium (equilibrium.h), the\n"     \
+    "drive's amplitude growing smoothly over at least 100 periods, and fits the component\n" \
+    "at omega over at least the next 200 periods (Hann window, the library's DFT); both\n"  \
+    "spans grow as 1/delta omega near a mode of the chain (delta omega the distance to it)\n" \
+    "and a drive that would need more than 20000 periods fails. The two agree when a is\n"  \
+    "small next to delta0; a resonance (omega one of the chain's modes) has no linear\n"    \
+    "answer.\n"                                                                              \
     "\n"                                                                                     \
     "Options:\n"                                                                             \
     "  --n N             free grains, a whole number from 1 to 1e5; 60\n"                    \
@@ -274,16 +275,27 @@ static int build_network(const options *o, grn_network **out)
     return rc;
 }
 
-/* The static state: every contact carries F0, so grain i sits i delta0
- * closer to grain 0 than at first touch. */
-static int load_chain(const options *o, const scene *s, grn_sim *sim)
+/* The static state from the library's solver (every contact carries F0:
+ * grain i sits i delta0 closer to grain 0 than at first touch), and the
+ * simulation started from it with the static force on grain N. */
+static int load_chain(const options *o, const grn_network *net, grn_sim *sim)
 {
-    const double f[2] = {-o->f0, 0.0};
-    int rc = grn_sim_set_force(sim, o->n, f);
-    for (size_t i = 1; rc == GRN_OK && i <= o->n; i++) {
-        const double u[2] = {-(double)i * s->delta0, 0.0};
-        rc = grn_sim_set_displacement(sim, i, u);
+    const size_t n = o->n + 1;
+    double *force = calloc(2 * n, sizeof *force), *u = malloc(2 * n * sizeof *u);
+    int rc = force && u ? GRN_OK : GRN_ENOMEM;
+    grn_equilibrium_options eo = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    grn_equilibrium_report rep;
+    if (rc == GRN_OK) {
+        force[2 * o->n] = -o->f0;
+        eo.force = force;
+        rc = grn_equilibrium_solve(net, &eo, u, &rep);
+        if (rc != GRN_OK)
+            fprintf(stderr, PROG ": %s: the static equilibrium: %s\n", grn_strerror(rc), rep.message);
     }
+    if (rc == GRN_OK)
+        rc = grn_equilibrium_start(sim, net, &eo, u);
+    free(force);
+    free(u);
     return rc;
 }
 
@@ -360,7 +372,7 @@ static int run_time(const options *o, const scene *s, double *amp, double *phase
     if (rc == GRN_OK)
         rc = grn_sim_create(&sim, net, &so);
     if (rc == GRN_OK)
-        rc = load_chain(o, s, sim);
+        rc = load_chain(o, net, sim);
     grn_drive drive = GRN_DRIVE_INIT;
     drive.kind = GRN_DRIVE_CALLBACK;
     drive.motion = ramped_sine;

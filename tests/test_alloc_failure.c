@@ -1,7 +1,7 @@
 /*
  * Allocation failure: every allocation the library makes in the main
  * scenarios (a chain with a probe, a Y measured, a sweep, the eigensolvers,
- * bands, FFT and linear chains) is made to fail in
+ * bands, FFT, linear chains and static equilibrium) is made to fail in
  * turn, and each time the scenario must end with
  * GRN_ENOMEM (never a crash, never another code), leave no allocation behind
  * and no half-built object (constructors give NULL).
@@ -347,6 +347,54 @@ static int linear_scenario(void)
     return rc;
 }
 
+/* A loaded chain's equilibrium, and a simulation started from it. */
+static int equilibrium_scenario(void)
+{
+    enum { N = 6 };
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    int rc = grn_network_create(&net);
+    EXPECT_NULL_ON_FAILURE(rc, net);
+    const double axis[2] = {1.0, 0.0};
+    grn_force_law hertz;
+    if (rc == GRN_OK)
+        rc = grn_force_law_hertz(5e9, &hertz);
+    for (size_t i = 0; rc == GRN_OK && i < N; i++) {
+        const double x[2] = {5e-3 * (double)i, 0.0};
+        rc = grn_network_add_grain(net, 0.517e-3, 2.5e-3, x, axis, NULL);
+        if (rc == GRN_OK && i > 0)
+            rc = grn_network_add_contact(net, i - 1, i, &hertz, NULL);
+    }
+    if (rc == GRN_OK)
+        rc = grn_network_fix_grain(net, 0);
+    double f[2 * N] = {0.0}, u[2 * N];
+    f[2 * (N - 1)] = -10.0;
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = f;
+    if (rc == GRN_OK) {
+        fill_sentinel(u, 2 * N);
+        rc = grn_equilibrium_solve(net, &o, u, NULL);
+        EXPECT_UNTOUCHED(rc, u, 2 * N);
+    }
+    if (rc == GRN_OK) {
+        rc = grn_sim_create(&sim, net, NULL);
+        EXPECT_NULL_ON_FAILURE(rc, sim);
+    }
+    if (rc == GRN_OK)
+        rc = grn_equilibrium_start(sim, net, &o, u);
+    if (rc == GRN_OK)
+        rc = grn_sim_step(sim, 10);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return rc;
+}
+
+static void test_equilibrium_allocations_fail_cleanly(void **state)
+{
+    (void)state;
+    walk(equilibrium_scenario, "equilibrium");
+}
+
 static void test_chain_allocations_fail_cleanly(void **state)
 {
     (void)state;
@@ -385,6 +433,7 @@ int main(void)
         cmocka_unit_test(test_sweep_allocations_fail_cleanly),
         cmocka_unit_test(test_device_allocations_fail_cleanly),
         cmocka_unit_test(test_linear_allocations_fail_cleanly),
+        cmocka_unit_test(test_equilibrium_allocations_fail_cleanly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -35,6 +35,7 @@
 #include "granular/bands.h"
 #include "granular/chain.h"
 #include "granular/eigen.h"
+#include "granular/equilibrium.h"
 #include "granular/force.h"
 #include "granular/integrator.h"
 #include "granular/linchain.h"
@@ -2626,6 +2627,71 @@ static int valid_linchain(fixture *fx)
 
 MODULE_TEST(LINCHAIN, valid_linchain)
 
+/* ------------------------------------------------------------------------ */
+/* equilibrium.h                                                            */
+
+/* grn_equilibrium_solve() on the fixture's chain with options o. */
+static int eq_solve(fixture *fx, grn_equilibrium_options o)
+{
+    grn_equilibrium_report rep;
+    return grn_equilibrium_solve(fx->net, &o, fx->out.arr[0], &rep);
+}
+
+static const double eq_nan_force[16] = {0.0, NAN};
+static const double eq_push[16] = {1.0, 0.0};
+
+static int valid_equilibrium(fixture *fx)
+{
+    /* the chain's last grain pushed toward a wall-less first: it escapes
+     * along with the rest (no equilibrium), reported as such */
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = eq_push;
+    double u[16];
+    const int rc = grn_equilibrium_solve(fx->net, &o, u, NULL);
+    return rc == GRN_EDOMAIN ? GRN_OK : GRN_EINVAL;
+}
+
+#define EQ_WITH(field, value)                                                  \
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;                  \
+    o.field = value;                                                           \
+    return eq_solve(fx, o);
+
+#define EQUILIBRIUM_CASES(X, M)                                                \
+    X(M, solve_net_null, "grn_equilibrium_solve: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_u_null, "grn_equilibrium_solve: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, NULL, NULL);) \
+    X(M, solve_size, "grn_equilibrium_solve: struct_size 0", GRN_EVERSION, ERR_NONE, EQ_WITH(struct_size, 0)) \
+    X(M, solve_model, "grn_equilibrium_solve: model 7", GRN_EINVAL, ERR_NONE, EQ_WITH(model, (grn_model)7)) \
+    X(M, solve_tol_zero, "grn_equilibrium_solve: tolerance 0", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, 0.0)) \
+    X(M, solve_tol_nan, "grn_equilibrium_solve: tolerance NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, NAN)) \
+    X(M, solve_iter_zero, "grn_equilibrium_solve: max_iterations 0", GRN_EINVAL, ERR_NONE, EQ_WITH(max_iterations, 0u)) \
+    X(M, solve_accel_inf, "grn_equilibrium_solve: body acceleration +inf", GRN_EINVAL, ERR_NONE, EQ_WITH(body_accel[1], INFINITY)) \
+    X(M, solve_force_nan, "grn_equilibrium_solve: a force NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(force, eq_nan_force)) \
+    X(M, solve_escape, "grn_equilibrium_solve: a free chain pushed (no equilibrium)", GRN_EDOMAIN, ERR_NONE, EQ_WITH(force, eq_push)) \
+    X(M, solve_mechanism, "grn_equilibrium_solve: an unloaded free chain (a mechanism)", GRN_EUNSTABLE, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_empty, "grn_equilibrium_solve: an empty network", GRN_EINVAL, ERR_NONE, \
+      grn_network *empty = NULL; int rc = grn_network_create(&empty); \
+      if (rc == GRN_OK) rc = grn_equilibrium_solve(empty, NULL, fx->out.arr[0], NULL); \
+      grn_network_destroy(empty); return rc;) \
+    X(M, start_sim_null, "grn_equilibrium_start: sim NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(NULL, fx->net, NULL, fx->out.arr[0]);) \
+    X(M, start_net_null, "grn_equilibrium_start: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, NULL, NULL, fx->out.arr[0]);) \
+    X(M, start_u_null, "grn_equilibrium_start: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, fx->net, NULL, NULL);) \
+    X(M, start_model, "grn_equilibrium_start: options of the planar model on an axial simulation", GRN_EINVAL, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = GRN_MODEL_PLANAR; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, start_other_net, "grn_equilibrium_start: the Y's network on the chain's simulation", GRN_EINVAL, ERR_SIM, \
+      static const double u[2 * 1000]; return grn_equilibrium_start(fx->sim, fx->ynet, NULL, u);) \
+    X(M, start_size, "grn_equilibrium_start: struct_size 0", GRN_EVERSION, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);)
+
+MODULE_TEST(EQUILIBRIUM, valid_equilibrium)
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -2637,6 +2703,7 @@ int main(void)
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
+        cmocka_unit_test(test_EQUILIBRIUM),
         cmocka_unit_test(test_RESTITUTION),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -11,7 +11,8 @@
  * data within 64 eps log2(n) of their norm; band branches are finite,
  * ascending and within the edges; DFT amplitudes are at most twice the
  * largest sample, phases in [-pi, pi]; chain modes are ascending and >= 0,
- * responses finite.
+ * responses finite; the static equilibrium of a fuzzed chain (equilibrium.h)
+ * balances the forces it reports balanced.
  */
 #include "fuzz_check.h"
 #include "fuzz_input.h"
@@ -356,6 +357,86 @@ static void fuzz_linchain(fuzz_input *in)
         fuzz_fail("grn_linchain_hertz_stiffness(%g, %g): status %d, k2 %g", hk, f0, rh, k2);
 }
 
+/* A fuzzed straight chain along x (spacing near touching, the first grain
+ * fixed or not, Hertz contacts, static forces near 10 N on any grain) in
+ * either model. Checked: documented statuses; u untouched on failure; on
+ * success u finite and every free grain's net force (recomputed here in
+ * the axial model) within 1e-8 of the force scale. */
+static void fuzz_equilibrium(fuzz_input *in)
+{
+    enum { N = 8 };
+    const size_t n = 1 + fuzz_byte(in) % N;
+    const uint8_t flags = fuzz_byte(in);
+    grn_network *net = NULL;
+    if (grn_network_create(&net) != GRN_OK)
+        fuzz_fail("grn_network_create failed");
+    const double axis[2] = {1.0, 0.0}, r = 2.5e-3;
+    const double k = (fuzz_byte(in) & 7) ? fuzz_near(in, 5e9) : 5e9;
+    double x = 0.0, force[2 * N], gap[N];
+    grn_force_law hertz;
+    int law_ok = grn_force_law_hertz(k, &hertz) == GRN_OK;
+    for (size_t i = 0; i < n; i++) {
+        gap[i] = (fuzz_byte(in) & 3) ? 0.0 : value(in, 1e-6);
+        if (!(fabs(gap[i]) < r))
+            gap[i] = 0.0;
+        x += i == 0 ? 0.0 : 2.0 * r - gap[i];
+        const double p[2] = {x, 0.0};
+        if (grn_network_add_grain(net, 0.517e-3, r, p, axis, NULL) != GRN_OK)
+            fuzz_fail("grn_network_add_grain failed at x = %g", x);
+        if (i > 0 && law_ok && grn_network_add_contact(net, i - 1, i, &hertz, NULL) != GRN_OK)
+            fuzz_fail("grn_network_add_contact failed");
+        force[2 * i] = (fuzz_byte(in) & 3) ? 0.0 : value(in, 10.0);
+        force[2 * i + 1] = (fuzz_byte(in) & 7) ? 0.0 : value(in, 1.0);
+    }
+    if ((flags & 1) && grn_network_fix_grain(net, 0) != GRN_OK)
+        fuzz_fail("grn_network_fix_grain failed");
+    if (flags & 1)
+        force[0] = force[1] = (flags & 2) ? 1.0 : 0.0; /* a load on the fixed grain: refused */
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = force;
+    o.model = (flags & 4) ? GRN_MODEL_PLANAR : GRN_MODEL_AXIAL;
+    o.max_iterations = 1u + fuzz_byte(in) % 200u;
+    double u[2 * N], u0[2 * N];
+    fill_unset(u, 2 * N);
+    memcpy(u0, u, sizeof u);
+    grn_equilibrium_report rep;
+    const int rc = grn_equilibrium_solve(net, &o, u, &rep);
+    FUZZ_EXPECT("grn_equilibrium_solve", rc, GRN_OK, GRN_EINVAL, GRN_EDOMAIN, GRN_EUNSTABLE,
+                GRN_ENOEVENT);
+    if (rc != GRN_OK) {
+        if (!fuzz_same_bytes(u, u0, sizeof u))
+            fuzz_fail("grn_equilibrium_solve wrote u on failure (%d)", rc);
+        if (rep.message[0] == '\0')
+            fuzz_fail("grn_equilibrium_solve failed (%d) without a message", rc);
+        grn_network_destroy(net);
+        return;
+    }
+    if (!all_finite(2 * n, u))
+        fuzz_fail("grn_equilibrium_solve: a non-finite displacement");
+    if (o.model == GRN_MODEL_AXIAL && law_ok) {
+        for (size_t i = (flags & 1) ? 1 : 0; i < n; i++) {
+            double net_force = force[2 * i];
+            double pos_i[2], pos_j[2];
+            for (int side = -1; side <= 1; side += 2) {
+                const size_t j = i + (size_t)side;
+                if ((side < 0 && i == 0) || j >= n)
+                    continue;
+                grn_network_grain(net, i, NULL, NULL, pos_i, NULL);
+                grn_network_grain(net, j, NULL, NULL, pos_j, NULL);
+                const double lo = side < 0 ? pos_j[0] + u[2 * j] : pos_i[0] + u[2 * i];
+                const double hi = side < 0 ? pos_i[0] + u[2 * i] : pos_j[0] + u[2 * j];
+                const double z = 2.0 * r - (hi - lo);
+                const double F = z > 0.0 ? k * z * sqrt(z) : 0.0;
+                net_force += side < 0 ? F : -F;
+            }
+            if (!(fabs(net_force) <= 1e-8 * rep.force_scale))
+                fuzz_fail("grn_equilibrium_solve: grain %zu has the net force %g N (scale %g N)", i,
+                          net_force, rep.force_scale);
+        }
+    }
+    grn_network_destroy(net);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_input in = {data, size, 0};
@@ -370,5 +451,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fuzz_dft(&in);
     if (which & 16)
         fuzz_linchain(&in);
+    if (which & 32)
+        fuzz_equilibrium(&in);
     return 0;
 }
