@@ -398,12 +398,38 @@ static int run_time(const options *o, const scene *s, double *amp, double *phase
     return rc;
 }
 
+/* The linear answer's nonlinear error estimate (grn_linchain_nonlinear_error()):
+ * the strain eps and E, or -1 for both where there is none (a resonance). */
+static void nonlinear_error(const options *o, const scene *s, double *eps, double *estimate)
+{
+    const size_t n = o->n + 1;
+    double *mass = malloc(n * sizeof *mass), *spring = malloc(o->n * sizeof *spring);
+    double *overlap = malloc((n + 1) * sizeof *overlap);
+    *eps = *estimate = -1.0;
+    if (mass && spring && overlap) {
+        for (size_t i = 0; i < n; i++)
+            mass[i] = s->m;
+        for (size_t i = 0; i < o->n; i++)
+            spring[i] = s->k2;
+        for (size_t i = 0; i <= n; i++)
+            overlap[i] = s->delta0;
+        grn_linchain lin = GRN_LINCHAIN_INIT;
+        lin.n = n;
+        lin.mass = mass;
+        lin.stiffness = spring;
+        if (grn_linchain_nonlinear_error(&lin, s->omega, GRN_LINCHAIN_DISPLACEMENT, 0, s->a, overlap,
+                                         eps, estimate) != GRN_OK)
+            *eps = *estimate = -1.0;
+    }
+    free(mass);
+    free(spring);
+    free(overlap);
+}
+
 static void print_text(const options *o, const scene *s, const double *amp, const double *phase)
 {
-    double strain = 0.0;
-    for (size_t i = 0; i < o->n; i++)
-        strain = fmax(strain, hypot(amp[i + 1] * cos(phase[i + 1]) - amp[i] * cos(phase[i]),
-                                    amp[i + 1] * sin(phase[i + 1]) - amp[i] * sin(phase[i])));
+    double strain, estimate;
+    nonlinear_error(o, s, &strain, &estimate);
     printf("chain of %zu free grains after a driven grain 0, F0 = %g N, %s\n", o->n, o->f0,
            o->how == METHOD_LINEAR ? "linear solve" : "driven Hertz chain, fitted");
     printf("static overlap delta0 = %.6e m, K2 = %.6e N/m, cutoff omega_c = %.6e rad/s\n",
@@ -413,8 +439,10 @@ static void print_text(const options *o, const scene *s, const double *amp, cons
     if (o->omega_ratio > 1.0)
         printf("above the cutoff: decay per grain e^(-kappa), kappa = 2 arccosh(omega/omega_c) = %.6f\n",
                2.0 * acosh(o->omega_ratio));
-    printf("largest contact strain amplitude over delta0: %.3e (linear theory holds while it is << 1)\n",
-           strain / s->delta0);
+    if (strain >= 0.0)
+        printf("largest contact strain over delta0 eps = %.3e; the linear amplitudes' nonlinear\n"
+               "error estimate (3/32) eps^2 S = %.3e (grn_linchain_nonlinear_error())\n",
+               strain, estimate);
     printf("%6s %22s %12s\n", "grain", "amplitude_m", "phase_rad");
     for (size_t i = 0; i <= o->n; i++)
         printf("%6zu %22.15e %12.8f\n", i, amp[i], phase[i]);

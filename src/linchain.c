@@ -293,3 +293,91 @@ int grn_linchain_response(const grn_linchain *chain, double omega, grn_linchain_
     free(work);
     return rc;
 }
+
+/* The strain eps = max |Delta U_c| / delta_c of the response (re, im). */
+static double largest_strain(const grn_linchain *c, const double *overlap, const double *re,
+                             const double *im)
+{
+    const size_t n = c->n;
+    double eps = 0.0;
+    if (c->wall_stiffness[0] > 0.0)
+        eps = fmax(eps, hypot(re[0], im[0]) / overlap[0]);
+    if (c->wall_stiffness[1] > 0.0)
+        eps = fmax(eps, hypot(re[n - 1], im[n - 1]) / overlap[n]);
+    for (size_t i = 1; i < n; i++)
+        if (c->stiffness[i - 1] > 0.0)
+            eps = fmax(eps, hypot(re[i] - re[i - 1], im[i] - im[i - 1]) / overlap[i]);
+    return eps;
+}
+
+/* The overlaps the estimate reads: finite (GRN_EINVAL) and > 0 (GRN_EDOMAIN). */
+static int check_overlaps(const grn_linchain *c, const double *overlap)
+{
+    int rc = GRN_OK;
+    for (size_t i = 0; i <= c->n; i++) {
+        const double k = i == 0 ? c->wall_stiffness[0]
+                         : i == c->n ? c->wall_stiffness[1]
+                                     : c->stiffness[i - 1];
+        if (!(k > 0.0))
+            continue;
+        if (!isfinite(overlap[i]))
+            return GRN_EINVAL;
+        if (!(overlap[i] > 0.0))
+            rc = GRN_EDOMAIN;
+    }
+    return rc;
+}
+
+/* The relative change of the springs for the sensitivity S. */
+#define SENSITIVITY_STEP 1e-6
+
+int grn_linchain_nonlinear_error(const grn_linchain *chain, double omega, grn_linchain_drive drive,
+                                 size_t grain, double amplitude, const double *overlap,
+                                 double *strain, double *estimate)
+{
+    int rc = check_chain(chain);
+    if (rc != GRN_OK)
+        return rc;
+    if (!overlap)
+        return GRN_EINVAL;
+    rc = check_overlaps(chain, overlap);
+    if (rc != GRN_OK)
+        return rc;
+    const size_t n = chain->n;
+    if (n > SIZE_MAX / 5 / sizeof(double))
+        return GRN_ENOMEM;
+    double *work = malloc((5 * n) * sizeof *work);
+    if (!work)
+        return GRN_ENOMEM;
+    double *re = work, *im = work + n, *re_h = work + 2 * n, *im_h = work + 3 * n;
+    double *springs = work + 4 * n;
+    rc = grn_linchain_response(chain, omega, drive, grain, amplitude, re, im);
+    grn_linchain stiffer = *chain;
+    for (size_t i = 0; i + 1 < n; i++)
+        springs[i] = chain->stiffness[i] * (1.0 + SENSITIVITY_STEP);
+    stiffer.stiffness = n > 1 ? springs : chain->stiffness;
+    stiffer.wall_stiffness[0] *= 1.0 + SENSITIVITY_STEP;
+    stiffer.wall_stiffness[1] *= 1.0 + SENSITIVITY_STEP;
+    if (rc == GRN_OK)
+        rc = grn_linchain_response(&stiffer, omega, drive, grain, amplitude, re_h, im_h);
+    double size = 0.0, change = 0.0;
+    for (size_t i = 0; rc == GRN_OK && i < n; i++) {
+        size = fmax(size, hypot(re[i], im[i]));
+        change = fmax(change, hypot(re_h[i] - re[i], im_h[i] - im[i]));
+    }
+    if (rc == GRN_OK) {
+        const double eps = largest_strain(chain, overlap, re, im);
+        const double sens = size > 0.0 ? change / (SENSITIVITY_STEP * size) : 0.0;
+        const double e = 3.0 / 32.0 * eps * eps * sens;
+        if (!isfinite(e)) {
+            rc = GRN_EDOMAIN;
+        } else {
+            if (strain)
+                *strain = eps;
+            if (estimate)
+                *estimate = e;
+        }
+    }
+    free(work);
+    return rc;
+}

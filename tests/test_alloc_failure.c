@@ -344,6 +344,14 @@ static int linear_scenario(void)
         EXPECT_UNTOUCHED(rc, re, 4);
         EXPECT_UNTOUCHED(rc, im, 4);
     }
+    double nl[2] = {-12345.0, -12345.0};
+    const double overlap[5] = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
+    if (rc == GRN_OK) {
+        rc = grn_linchain_nonlinear_error(&c, 0.7, GRN_LINCHAIN_DISPLACEMENT, 0, 1e-9, overlap, &nl[0],
+                                          &nl[1]);
+        if (rc != GRN_OK && !(nl[0] == -12345.0 && nl[1] == -12345.0))
+            return GRN_EINVAL;
+    }
     return rc;
 }
 

@@ -2533,7 +2533,8 @@ MODULE_TEST(SPECTRUM, valid_spectrum)
 
 static const double lc_m[4] = {1e-3, 1e-3, 2e-3, 1e-3}, lc_k[3] = {1e6, 2e6, 1e6};
 static const double lc_c[3] = {0.1, 0.1, 0.2}, lc_neg[3] = {1e6, -1.0, 1e6};
-static const double lc_nan[4] = {1e-3, NAN, 1e-3, 1e-3}, lc_zero[4] = {1e-3, 0.0, 1e-3, 1e-3};
+static const double lc_nan[5] = {1e-3, NAN, 1e-3, 1e-3, 1e-3}, lc_zero[5] = {1e-3, 0.0, 1e-3, 1e-3, 1e-3};
+static const double lc_overlap[5] = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
 
 static grn_linchain lc_chain(void)
 {
@@ -2623,7 +2624,21 @@ static int valid_linchain(fixture *fx)
       return lc_response(fx, lc_chain(), 1e4, GRN_LINCHAIN_DISPLACEMENT, 0, INFINITY);) \
     X(M, resp_resonance, "grn_linchain_response: a one-grain undamped chain at its resonance", GRN_EDOMAIN, ERR_NONE, \
       static const double one = 1.0; grn_linchain c = GRN_LINCHAIN_INIT; c.n = 1; c.mass = &one; c.wall_stiffness[0] = 4.0; \
-      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);)
+      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);) \
+    X(M, nl_null, "grn_linchain_nonlinear_error: chain NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_linchain_nonlinear_error(NULL, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_null, "grn_linchain_nonlinear_error: overlap NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, NULL, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_nan, "grn_linchain_nonlinear_error: an overlap NaN", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_nan, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_zero, "grn_linchain_nonlinear_error: an overlap 0", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_zero, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_size, "grn_linchain_nonlinear_error: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_linchain c = lc_chain(); c.struct_size = 0; return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_grain, "grn_linchain_nonlinear_error: grain 4 of 4", GRN_ERANGE, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 4, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_omega_neg, "grn_linchain_nonlinear_error: omega -1", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, -1.0, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);)
 
 MODULE_TEST(LINCHAIN, valid_linchain)
 

@@ -147,6 +147,45 @@ GRN_API int grn_linchain_response(const grn_linchain *chain, double omega,
                                   grn_linchain_drive drive, size_t grain, double amplitude,
                                   double *re, double *im);
 
+/**
+ * How wrong grn_linchain_response() is for a chain of precompressed Hertz
+ * contacts driven at a finite amplitude: an estimate of the relative error
+ * of its amplitudes, from the strain the drive makes. With U the linear
+ * response, the strain of a spring is |Delta U_c| / delta_c, delta_c the
+ * contact's static overlap (|U_i - U_i-1| between grains, |U_0| and
+ * |U_n-1| for the wall springs), and eps its largest value. Expanding
+ * F = k z^(3/2) about delta_c, the quadratic term makes the contact's mean
+ * overlap shrink by eps^2 delta_c / 8 under the fixed static load (which
+ * softens it by eps^2 / 16) and the cubic term softens it by eps^2 / 32
+ * more: every spring acts as K (1 - (3/32) eps^2). The estimate is what
+ * that does to the response,
+ *
+ *     E = (3/32) eps^2 S,   S = max_i |U_i(K (1 + h)) - U_i(K)| / (h max_i |U_i|),
+ *
+ * S the sensitivity of the response to a uniform change of the springs
+ * (from a second solve, h = 1e-6: large near a resonance). The second
+ * harmonic (of relative size eps / 4 in the traces) and its mixing back
+ * to the drive frequency, of the same order eps^2, are not counted: E is
+ * an estimate, not a bound (docs/precompressed.md compares it with driven
+ * runs). Contacts open when eps reaches 1: there the linear answer is void.
+ *
+ * @param chain, omega, drive, grain, amplitude  as grn_linchain_response()
+ * @param overlap   n + 1 static overlaps, m: overlap[0] of the wall spring
+ *                  before grain 0, overlap[i] (1 <= i <= n - 1) of the
+ *                  spring between grains i - 1 and i, overlap[n] of the
+ *                  wall spring after grain n - 1; finite and > 0 where the
+ *                  spring is > 0 (read only there)
+ * @param strain    receives eps (may be NULL)
+ * @param estimate  receives E (may be NULL)
+ * @return as grn_linchain_response(); also GRN_EINVAL for a NULL overlap
+ *         or a NaN or infinite one where read, GRN_EDOMAIN for one <= 0
+ *         there
+ */
+GRN_API int grn_linchain_nonlinear_error(const grn_linchain *chain, double omega,
+                                         grn_linchain_drive drive, size_t grain,
+                                         double amplitude, const double *overlap,
+                                         double *strain, double *estimate);
+
 #ifdef __cplusplus
 }
 #endif

@@ -349,6 +349,15 @@ static void fuzz_linchain(fuzz_input *in)
     if (drive == GRN_LINCHAIN_DISPLACEMENT && !(re[grain] == amplitude && im[grain] == 0.0))
         fuzz_fail("grn_linchain_response: the driven grain moves by %g + %g i, not %g",
                   re[grain], im[grain], amplitude);
+    double overlap[MAX_N + 1], eps = FUZZ_UNSET, est = FUZZ_UNSET;
+    for (size_t i = 0; i <= n; i++)
+        overlap[i] = (fuzz_byte(in) & 15) ? fuzz_near(in, 1e-6) : value(in, 1e-6);
+    const int rn = grn_linchain_nonlinear_error(&chain, omega, drive, grain, amplitude, overlap, &eps,
+                                                &est);
+    FUZZ_EXPECT("grn_linchain_nonlinear_error", rn, GRN_OK, GRN_EINVAL, GRN_EDOMAIN, GRN_ENOMEM);
+    if (rn != GRN_OK ? (eps != FUZZ_UNSET || est != FUZZ_UNSET)
+                     : !(isfinite(eps) && eps >= 0.0 && isfinite(est) && est >= 0.0))
+        fuzz_fail("grn_linchain_nonlinear_error: status %d, strain %g, estimate %g", rn, eps, est);
     double k2 = FUZZ_UNSET;
     const double hk = value(in, GRN_PAPER_HERTZ_K), f0 = value(in, 10.0);
     const int rh = grn_linchain_hertz_stiffness(hk, f0, &k2);
