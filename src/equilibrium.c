@@ -640,3 +640,127 @@ int grn_equilibrium_start(grn_sim *sim, const grn_network *net, const grn_equili
         grn_sim_reset(sim);
     return rc;
 }
+
+/* The problem of a network in the model of o, for the linearisation
+ * (loads do not matter; the report keeps the message). */
+static int setup_linear(problem *p, const grn_network *net, const grn_equilibrium_options *opts,
+                        grn_equilibrium_report *rep)
+{
+    const grn_equilibrium_options defaults = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    grn_equilibrium_options o = opts ? *opts : defaults;
+    memset(p, 0, sizeof *p);
+    memset(rep, 0, sizeof *rep);
+    p->rep = rep;
+    if (!net)
+        return GRN_EINVAL;
+    if (opts && opts->struct_size != sizeof *opts)
+        return GRN_EVERSION;
+    o.force = NULL;
+    size_t n_grains = 0;
+    grn_network_grain_count(net, &n_grains);
+    int rc = check_options(&o, n_grains, rep);
+    return rc == GRN_OK ? setup(p, net, &o) : rc;
+}
+
+int grn_equilibrium_dofs(const grn_network *net, const grn_equilibrium_options *opts, size_t *count,
+                         size_t *grain, double *direction)
+{
+    if (!count)
+        return GRN_EINVAL;
+    problem p;
+    grn_equilibrium_report rep;
+    int rc = setup_linear(&p, net, opts, &rep);
+    if (rc == GRN_OK) {
+        *count = p.n_dof;
+        for (size_t k = 0; k < p.n_grains; k++)
+            for (unsigned a = 0; a < p.g[k].ndof; a++) {
+                const size_t d = p.g[k].dof + a;
+                if (grain)
+                    grain[d] = k;
+                if (direction) {
+                    direction[2 * d] = p.g[k].basis[a][0];
+                    direction[2 * d + 1] = p.g[k].basis[a][1];
+                }
+            }
+    }
+    release(&p);
+    return rc;
+}
+
+/* K at the displacements u into the dense row-major dst (n_dof^2). */
+static int dense_stiffness(problem *p, const double *u, double *dst)
+{
+    for (size_t k = 0; k < p->n_grains; k++) {
+        const eq_grain *g = &p->g[k];
+        if (g->ndof > 0 && !grn__finite2(u + 2 * k))
+            return GRN_EINVAL;
+        for (unsigned a = 0; a < g->ndof; a++)
+            p->q[g->dof + a] = u[2 * k] * g->basis[a][0] + u[2 * k + 1] * g->basis[a][1];
+    }
+    evaluate(p, p->q, p->R, 1);
+    const size_t n = p->n_dof, w = p->band + 1;
+    for (size_t d = 0; d < n; d++)
+        for (size_t e = 0; e < n; e++) {
+            const size_t hi = d > e ? d : e, lo = d > e ? e : d;
+            dst[d * n + e] = hi - lo <= p->band ? p->K[hi * w + (hi - lo)] : 0.0;
+        }
+    return GRN_OK;
+}
+
+int grn_equilibrium_stiffness(const grn_network *net, const grn_equilibrium_options *opts,
+                              const double *u, double *K)
+{
+    if (!u || !K)
+        return GRN_EINVAL;
+    problem p;
+    grn_equilibrium_report rep;
+    int rc = setup_linear(&p, net, opts, &rep);
+    if (rc == GRN_OK && p.n_dof > 0 && p.n_dof > SIZE_MAX / sizeof(double) / p.n_dof)
+        rc = GRN_ENOMEM;
+    double *dense = rc == GRN_OK ? malloc((p.n_dof ? p.n_dof * p.n_dof : 1) * sizeof *dense) : NULL;
+    if (rc == GRN_OK && !dense)
+        rc = GRN_ENOMEM;
+    if (rc == GRN_OK)
+        rc = dense_stiffness(&p, u, dense);
+    if (rc == GRN_OK)
+        memcpy(K, dense, p.n_dof * p.n_dof * sizeof *K);
+    free(dense);
+    release(&p);
+    return rc;
+}
+
+int grn_equilibrium_modes(const grn_network *net, const grn_equilibrium_options *opts,
+                          const double *u, double *omega, double *shapes)
+{
+    if (!u || !omega)
+        return GRN_EINVAL;
+    problem p;
+    grn_equilibrium_report rep;
+    int rc = setup_linear(&p, net, opts, &rep);
+    const size_t n = p.n_dof;
+    if (rc == GRN_OK && n == 0)
+        rc = GRN_EDOMAIN;
+    if (rc == GRN_OK && n > SIZE_MAX / sizeof(double) / n)
+        rc = GRN_ENOMEM;
+    double *dense = NULL, *mass = NULL, *lambda = NULL;
+    if (rc == GRN_OK) {
+        dense = malloc(n * n * sizeof *dense);
+        mass = malloc(n * sizeof *mass);
+        lambda = malloc(n * sizeof *lambda);
+        rc = dense && mass && lambda ? GRN_OK : GRN_ENOMEM;
+    }
+    if (rc == GRN_OK)
+        rc = dense_stiffness(&p, u, dense);
+    for (size_t k = 0; rc == GRN_OK && k < p.n_grains; k++)
+        for (unsigned a = 0; a < p.g[k].ndof; a++)
+            mass[p.g[k].dof + a] = p.g[k].m;
+    if (rc == GRN_OK)
+        rc = grn_eigen_dense(n, dense, mass, lambda, shapes);
+    for (size_t j = 0; rc == GRN_OK && j < n; j++)
+        omega[j] = lambda[j] >= 0.0 ? sqrt(lambda[j]) : -sqrt(-lambda[j]);
+    free(dense);
+    free(mass);
+    free(lambda);
+    release(&p);
+    return rc;
+}

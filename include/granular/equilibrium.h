@@ -55,6 +55,7 @@
 
 #include <stddef.h>
 
+#include "granular/eigen.h"
 #include "granular/export.h"
 #include "granular/network.h"
 #include "granular/sim.h"
@@ -147,6 +148,71 @@ GRN_API int grn_equilibrium_solve(const grn_network *net, const grn_equilibrium_
  */
 GRN_API int grn_equilibrium_start(grn_sim *sim, const grn_network *net,
                                   const grn_equilibrium_options *opts, const double *u);
+
+/**
+ * The degrees of freedom of the network's free grains in the model of
+ * opts, in the order grn_equilibrium_stiffness() and
+ * grn_equilibrium_modes() use: grain by grain in index order, one along
+ * its axis for a grain with one in the axial model, else two (x, y).
+ *
+ * @param net        the network
+ * @param opts       NULL (axial model) or options whose model is used
+ * @param count      receives the number of dofs n_dof
+ * @param grain      NULL or n_dof entries: the grain of each dof
+ * @param direction  NULL or 2 n_dof doubles: each dof's unit direction
+ * @return GRN_OK, GRN_EINVAL (NULL net or count, a bad option) or
+ *         GRN_EVERSION
+ */
+GRN_API int grn_equilibrium_dofs(const grn_network *net, const grn_equilibrium_options *opts,
+                                 size_t *count, size_t *grain, double *direction);
+
+/**
+ * The stiffness matrix of the network at the displacements u: the
+ * linearisation K = -dR/du of the contact forces on the free dofs
+ * (grn_equilibrium_dofs()), per contact of normal n, force F and
+ * stiffness dF/dz (a damped law's elastic part)
+ *
+ *     S = (dF/dz) n n^T - (F / L) (I - n n^T)
+ *
+ * between its grains (+S on the diagonal blocks, -S off them), the second
+ * term (the rotation of the normal; L the centre distance) only for
+ * sphere-sphere contacts of the planar model. At an equilibrium the small
+ * motions obey M u'' = -K u. Loads do not enter (they are constant).
+ *
+ * @param net   the network
+ * @param opts  NULL (axial model) or options whose model is used
+ * @param u     2 doubles per grain: displacements from the reference
+ *              positions, m, finite (as grn_equilibrium_solve() gives;
+ *              read only for free grains, projected on their dofs)
+ * @param K     receives n_dof * n_dof doubles, row-major, N/m, exactly
+ *              symmetric
+ * @return GRN_OK, GRN_EINVAL (NULL, a bad option, a non-finite u, a
+ *         contact grn_equilibrium_solve() refuses), GRN_EVERSION or
+ *         GRN_ENOMEM
+ */
+GRN_API int grn_equilibrium_stiffness(const grn_network *net, const grn_equilibrium_options *opts,
+                                      const double *u, double *K);
+
+/**
+ * Normal modes of the network about the displacements u (an equilibrium):
+ * the n_dof solutions of K x = omega^2 M x, K from
+ * grn_equilibrium_stiffness() and M the diagonal of the dofs' grain
+ * masses, by the dense symmetric eigensolver (grn_eigen_dense(): about
+ * 2 n^3 operations without shapes, 10 n^3 with; a 2000-dof network in
+ * seconds, a few thousand dofs at most). Frequencies ascend; a negative
+ * omega^2 (an unstable direction) gives omega = -sqrt(-omega^2), and a
+ * mechanism omega = 0 within round-off of ||M^(-1/2) K M^(-1/2)||.
+ *
+ * @param net, opts, u  as grn_equilibrium_stiffness()
+ * @param omega   receives n_dof angular frequencies, rad/s
+ * @param shapes  NULL or n_dof * n_dof doubles: mode j at shapes + j n_dof,
+ *                M-orthonormal (units kg^(-1/2)), in dof coordinates
+ * @return as grn_equilibrium_stiffness(); also GRN_EDOMAIN (a network
+ *         without free dofs) and GRN_EUNSTABLE (the eigensolver did not
+ *         converge)
+ */
+GRN_API int grn_equilibrium_modes(const grn_network *net, const grn_equilibrium_options *opts,
+                                  const double *u, double *omega, double *shapes);
 
 #ifdef __cplusplus
 }
