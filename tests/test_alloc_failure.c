@@ -392,6 +392,20 @@ static int equilibrium_scenario(void)
         rc = grn_equilibrium_start(sim, net, &o, u);
     if (rc == GRN_OK)
         rc = grn_sim_step(sim, 10);
+    size_t n_dof = 0;
+    double K[(N - 1) * (N - 1)], omega[N - 1], shapes[(N - 1) * (N - 1)];
+    if (rc == GRN_OK)
+        rc = grn_equilibrium_dofs(net, &o, &n_dof, NULL, NULL);
+    if (rc == GRN_OK) {
+        fill_sentinel(K, (N - 1) * (N - 1));
+        rc = grn_equilibrium_stiffness(net, &o, u, K);
+        EXPECT_UNTOUCHED(rc, K, (N - 1) * (N - 1));
+    }
+    if (rc == GRN_OK) {
+        fill_sentinel(omega, N - 1);
+        rc = grn_equilibrium_modes(net, &o, u, omega, shapes);
+        EXPECT_UNTOUCHED(rc, omega, N - 1);
+    }
     grn_sim_destroy(sim);
     grn_network_destroy(net);
     return rc;

@@ -2703,7 +2703,33 @@ static int valid_equilibrium(fixture *fx)
       static const double u[2 * 1000]; return grn_equilibrium_start(fx->sim, fx->ynet, NULL, u);) \
     X(M, start_size, "grn_equilibrium_start: struct_size 0", GRN_EVERSION, ERR_SIM, \
       grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
-      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);)
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, dofs_count_null, "grn_equilibrium_dofs: count NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(fx->net, NULL, NULL, fx->out.z, fx->out.d);) \
+    X(M, dofs_net_null, "grn_equilibrium_dofs: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(NULL, NULL, &fx->out.z[0], NULL, NULL);) \
+    X(M, dofs_size, "grn_equilibrium_dofs: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      return grn_equilibrium_dofs(fx->net, &o, &fx->out.z[0], NULL, NULL);) \
+    X(M, stiff_u_null, "grn_equilibrium_stiffness: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_stiffness(fx->net, NULL, NULL, fx->out.arr[0]);) \
+    X(M, stiff_k_null, "grn_equilibrium_stiffness: K NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_stiffness(fx->net, NULL, u, NULL);) \
+    X(M, stiff_u_nan, "grn_equilibrium_stiffness: a displacement NaN", GRN_EINVAL, ERR_NONE, \
+      static const double u[16] = {NAN}; static double k[64]; return grn_equilibrium_stiffness(fx->net, NULL, u, k);) \
+    X(M, stiff_model, "grn_equilibrium_stiffness: model 7", GRN_EINVAL, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = (grn_model)7; \
+      static const double u[16]; static double k[64]; return grn_equilibrium_stiffness(fx->net, &o, u, k);) \
+    X(M, modes_omega_null, "grn_equilibrium_modes: omega NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_modes(fx->net, NULL, u, NULL, NULL);) \
+    X(M, modes_u_null, "grn_equilibrium_modes: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_modes(fx->net, NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, modes_no_dofs, "grn_equilibrium_modes: a network of one fixed grain", GRN_EDOMAIN, ERR_NONE, \
+      grn_network *one = NULL; const double x[2] = {0.0, 0.0}; int rc = grn_network_create(&one); \
+      if (rc == GRN_OK) rc = grn_network_add_grain(one, 1.0, 1.0, x, NULL, NULL); \
+      if (rc == GRN_OK) rc = grn_network_fix_grain(one, 0); \
+      static const double u[2]; if (rc == GRN_OK) rc = grn_equilibrium_modes(one, NULL, u, fx->out.arr[0], NULL); \
+      grn_network_destroy(one); return rc;)
 
 MODULE_TEST(EQUILIBRIUM, valid_equilibrium)
 

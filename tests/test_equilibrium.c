@@ -336,6 +336,172 @@ static void test_refusals(void **state)
     grn_network_destroy(net);
 }
 
+/* The linearisation of the loaded chain built as a network has the
+ * closed-form frequencies of the fixed-free chain of springs K2:
+ * 2 sqrt(K2/m) sin((2j - 1) pi / (2 (2N + 1))). The dense solver's omega^2
+ * err by C n eps ||A||, ||A|| <= 4 K2 / m; K2 itself carries half the
+ * overlaps' (8 + 4N) eps. */
+static void test_chain_modes_closed_form(void **state)
+{
+    (void)state;
+    enum { n = 50 };
+    grn_network *net = fixed_free_chain(n, NULL);
+    double *f = end_load(n, F0), *u = calloc(2 * (n + 1), sizeof *u);
+    double *omega = calloc(n, sizeof *omega), *shapes = calloc(n * n, sizeof *shapes);
+    assert_non_null(u);
+    assert_non_null(omega);
+    assert_non_null(shapes);
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = f;
+    assert_int_equal(grn_equilibrium_solve(net, &o, u, NULL), GRN_OK);
+    size_t count = 0, grain[n];
+    double dir[2 * n];
+    assert_int_equal(grn_equilibrium_dofs(net, &o, &count, grain, dir), GRN_OK);
+    assert_int_equal(count, n);
+    assert_int_equal(grain[0], 1);
+    assert_true(dir[0] == 1.0 && dir[1] == 0.0);
+    assert_int_equal(grn_equilibrium_modes(net, &o, u, omega, shapes), GRN_OK);
+    const double k2 = 1.5 * pow(HERTZ_K, 2.0 / 3.0) * cbrt(F0), wc = 2.0 * sqrt(k2 / MASS);
+    double worst = 0.0;
+    for (size_t j = 1; j <= n; j++) {
+        const double w = wc * sin((2.0 * (double)j - 1.0) * 3.14159265358979323846 /
+                                  (2.0 * (2.0 * (double)n + 1.0)));
+        const double tol = 8.0 * (double)n * EPS * wc * wc / (2.0 * w * w) + (8.0 + 4.0 * n) * EPS;
+        assert_rel(omega[j - 1], w, tol);
+        worst = fmax(worst, fabs(omega[j - 1] - w) / w);
+    }
+    assert_below(worst, 1e-10);
+    print_message("chain of %d grains as a network: largest relative difference %.2e\n", n, worst);
+    free(f);
+    free(u);
+    free(omega);
+    free(shapes);
+    grn_network_destroy(net);
+}
+
+/* The planar stiffness matrix, geometric term included, against central
+ * differences of the simulation's own contact forces (grn_sim_body_force())
+ * at a displaced state of a compressed cluster: three free grains without
+ * axes pressed between a fixed grain and two walls by their layout. With
+ * step h the difference errs by h^2 times the third derivative of the
+ * force over 6, about (h / z)^2 K, and by eps F / h from rounding;
+ * h = 1e-4 z gives about 1e-8 K. */
+static void test_planar_stiffness_finite_differences(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    const double z = 2e-6, d = 2.0 * RADIUS - z;
+    const double pos[4][2] = {{0.0, 0.0}, {d, 0.0}, {0.5 * d, 0.8660254037844386 * d},
+                              {1.5 * d, 0.8660254037844386 * d + 1e-7}};
+    size_t g[4];
+    for (int i = 0; i < 4; i++)
+        assert_int_equal(grn_network_add_grain(net, MASS, RADIUS, pos[i], NULL, &g[i]), GRN_OK);
+    assert_int_equal(grn_network_fix_grain(net, g[0]), GRN_OK);
+    const double floor_pt[2] = {0.0, -RADIUS + z}, up[2] = {0.0, 1.0};
+    const double side_pt[2] = {1.5 * d + RADIUS - z, 0.0}, left[2] = {-1.0, 0.0};
+    size_t floor_w, side_w;
+    assert_int_equal(grn_network_add_wall(net, floor_pt, up, &floor_w), GRN_OK);
+    assert_int_equal(grn_network_add_wall(net, side_pt, left, &side_w), GRN_OK);
+    grn_force_law hertz;
+    assert_int_equal(grn_force_law_hertz(HERTZ_K, &hertz), GRN_OK);
+    const size_t pairs[7][2] = {{g[0], g[1]}, {g[0], g[2]}, {g[1], g[2]}, {g[1], g[3]},
+                                {g[2], g[3]}, {floor_w, g[1]}, {g[3], side_w}};
+    for (int c = 0; c < 7; c++)
+        assert_int_equal(grn_network_add_contact(net, pairs[c][0], pairs[c][1], &hertz, NULL), GRN_OK);
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.model = GRN_MODEL_PLANAR;
+    size_t n = 0;
+    assert_int_equal(grn_equilibrium_dofs(net, &o, &n, NULL, NULL), GRN_OK);
+    assert_int_equal(n, 6);
+    double u[12] = {0.0}, K[36], K_axial[36];
+    /* a displaced state off equilibrium, every contact still closed */
+    const double shift[6] = {0.3e-6, -0.2e-6, 0.1e-6, 0.25e-6, -0.15e-6, 0.05e-6};
+    for (int k = 0; k < 6; k++)
+        u[2 + k] = shift[k];
+    assert_int_equal(grn_equilibrium_stiffness(net, &o, u, K), GRN_OK);
+    grn_sim *sim = NULL;
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.model = GRN_MODEL_PLANAR;
+    assert_int_equal(grn_sim_create(&sim, net, &so), GRN_OK);
+    const double h = 1e-4 * z;
+    double kmax = 0.0;
+    for (int k = 0; k < 36; k++)
+        kmax = fmax(kmax, fabs(K[k]));
+    for (int e = 0; e < 6; e++) {
+        double F[2][6];
+        for (int side = 0; side < 2; side++) {
+            double ue[12];
+            memcpy(ue, u, sizeof ue);
+            ue[2 + e] += side ? h : -h;
+            for (int gr = 1; gr <= 3; gr++)
+                assert_int_equal(grn_sim_set_displacement(sim, (size_t)gr, ue + 2 * gr), GRN_OK);
+            for (int gr = 1; gr <= 3; gr++)
+                assert_int_equal(grn_sim_body_force(sim, (size_t)gr, F[side] + 2 * (gr - 1)), GRN_OK);
+        }
+        for (int dd = 0; dd < 6; dd++) {
+            const double fd = -(F[1][dd] - F[0][dd]) / (2.0 * h); /* K = -dF/du */
+            assert_near(K[dd * 6 + e], fd, 1e-6 * kmax);
+            assert_true(K[dd * 6 + e] == K[e * 6 + dd]);
+        }
+    }
+    /* the geometric term is resolved: without it (the axial model's matrix
+     * of these free grains, rest normals) the entries differ by far more */
+    o.model = GRN_MODEL_AXIAL;
+    assert_int_equal(grn_equilibrium_stiffness(net, &o, u, K_axial), GRN_OK);
+    double apart = 0.0;
+    for (int k = 0; k < 36; k++)
+        apart = fmax(apart, fabs(K[k] - K_axial[k]));
+    assert_true(apart > 1e-4 * kmax);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* The modes of a grain in a V of walls under gravity (planar): both wall
+ * contacts carry m g / sqrt 2 along normals at right angles, so
+ * K = k_c I and both frequencies are sqrt(k_c / m); residuals and
+ * M-orthonormality at round-off. */
+static void test_network_modes_residuals(void **state)
+{
+    (void)state;
+    grn_network *net = NULL;
+    assert_int_equal(grn_network_create(&net), GRN_OK);
+    const double s = sqrt(0.5);
+    const double x1[2] = {0.0, RADIUS / s};
+    const double origin[2] = {0.0, 0.0}, nl[2] = {s, s}, nr[2] = {-s, s};
+    size_t g, wl, wr;
+    assert_int_equal(grn_network_add_grain(net, MASS, RADIUS, x1, NULL, &g), GRN_OK);
+    assert_int_equal(grn_network_add_wall(net, origin, nl, &wl), GRN_OK);
+    assert_int_equal(grn_network_add_wall(net, origin, nr, &wr), GRN_OK);
+    grn_force_law hertz;
+    assert_int_equal(grn_force_law_hertz(HERTZ_K, &hertz), GRN_OK);
+    assert_int_equal(grn_network_add_contact(net, g, wl, &hertz, NULL), GRN_OK);
+    assert_int_equal(grn_network_add_contact(net, g, wr, &hertz, NULL), GRN_OK);
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.model = GRN_MODEL_PLANAR;
+    o.body_accel[1] = -9.81;
+    double u[6], omega[2], shapes[4], K[4];
+    assert_int_equal(grn_equilibrium_solve(net, &o, u, NULL), GRN_OK);
+    assert_int_equal(grn_equilibrium_modes(net, &o, u, omega, shapes), GRN_OK);
+    assert_int_equal(grn_equilibrium_stiffness(net, &o, u, K), GRN_OK);
+    const double F = MASS * 9.81 * s, kc = 1.5 * HERTZ_K * sqrt(pow(F / HERTZ_K, 2.0 / 3.0));
+    assert_rel(omega[0], sqrt(kc / MASS), 64.0 * EPS);
+    assert_rel(omega[1], sqrt(kc / MASS), 64.0 * EPS);
+    for (int j = 0; j < 2; j++) {
+        for (int i = 0; i < 2; i++) {
+            const double r = K[i * 2] * shapes[j * 2] + K[i * 2 + 1] * shapes[j * 2 + 1] -
+                             omega[j] * omega[j] * MASS * shapes[j * 2 + i];
+            assert_below(fabs(r), 32.0 * EPS * kc / sqrt(MASS));
+        }
+        for (int k = 0; k < 2; k++) {
+            const double dot =
+                MASS * (shapes[j * 2] * shapes[k * 2] + shapes[j * 2 + 1] * shapes[k * 2 + 1]);
+            assert_near(dot, j == k ? 1.0 : 0.0, 32.0 * EPS);
+        }
+    }
+    grn_network_destroy(net);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -347,6 +513,9 @@ int main(void)
         cmocka_unit_test(test_no_equilibrium),
         cmocka_unit_test(test_mechanism_and_unstable),
         cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_chain_modes_closed_form),
+        cmocka_unit_test(test_planar_stiffness_finite_differences),
+        cmocka_unit_test(test_network_modes_residuals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
