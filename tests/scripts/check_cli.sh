@@ -86,7 +86,7 @@ says()
 }
 
 programs="ydiode solitary_wave quasiparticle_table work_precision bench_chain bench_sleep restitution"
-programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission"
+programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission driven_diode"
 for program in $programs; do
     [ -x "$(path "$program")" ] || die "$program was not built"
     help "$program"
@@ -157,6 +157,21 @@ run 0 transmission --csv --n 10 --omega-ratio 1.5 --method time
 [ "$(wc -l <"$out")" -eq 12 ] || die "transmission --method time --csv: not one row per grain"
 failed transmission --n 2 --omega-ratio 0.30901699437494745 --method time
 says "from a mode of the chain" "--method linear answers"
+
+refused driven_diode --defect-ratio 1
+says "--defect-ratio '1'" "(0, 1)"
+refused driven_diode --n 3
+says "--n '3'" "from 4 to 1000"
+refused driven_diode --amplitudes 0.1,
+says "--amplitudes '0.1,'" "separated by commas"
+refused driven_diode --defect-at 15
+says "--defect-at '15'" "J <= N/2"
+refused driven_diode --alpha
+says "--alpha needs a value"
+run 0 driven_diode --csv --n 6 --amplitudes 0.01
+[ "$(head -n 1 "$out")" = "amplitude_over_delta0,forward_over_F0,reverse_over_F0,ratio,forward_passband,reverse_passband" ] ||
+    die "driven_diode --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 2 ] || die "driven_diode --csv: not one row for one amplitude"
 
 # ---- ydiode ----------------------------------------------------------------------
 refused ydiode extra
