@@ -1,9 +1,11 @@
 #!/bin/sh
 # Regenerates the figures of docs/validation.md (the paper's Figs 2-6) from
-# ydiode's output, and those of docs/physics.md (damping) from ydiode's and
-# solitary_wave's:
+# ydiode's output, those of docs/physics.md (damping) from ydiode's and
+# solitary_wave's, and those of docs/precompressed.md from spectrum's,
+# transmission's and driven_diode's:
 #   docs/figures/fig2_alpha30.svg, fig3_alpha60.svg, fig4_alpha45.svg,
-#   fig5_junction_alpha30.svg, fig6_gamma.svg, damping_decay.svg, damping_y.svg
+#   fig5_junction_alpha30.svg, fig6_gamma.svg, damping_decay.svg, damping_y.svg,
+#   dispersion.svg, response.svg, diode_sweep.svg, diode_spectrum.svg
 #
 # usage: docs/make_figures.sh [BUILD_DIR]
 #
@@ -32,9 +34,10 @@ command -v gnuplot >/dev/null 2>&1 || { echo "make_figures.sh: gnuplot not found
 if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S . -B "$build" >/dev/null
 fi
-cmake --build "$build" --target ydiode solitary_wave >/dev/null
+cmake --build "$build" --target ydiode solitary_wave spectrum transmission driven_diode >/dev/null
 ydiode="$build/examples/ydiode"
 solitary="$build/examples/solitary_wave"
+examples="$build/examples"
 
 if [ -n "$keep" ]; then
     data=$keep
@@ -87,4 +90,20 @@ for e in 1 0.99 0.95 0.9; do
 done
 gnuplot -e "data='$data/damping_y.dat'; out='docs/figures/damping_y.svg'" docs/damping_y.gp
 
-echo "wrote docs/figures/fig2_alpha30.svg fig3_alpha60.svg fig4_alpha45.svg fig5_junction_alpha30.svg fig6_gamma.svg damping_decay.svg damping_y.svg"
+# Precompressed chains: modes against the dispersion, the steady response
+# (linear and driven), the driven diode's sweep and spectra.
+"$examples/spectrum" --n 100 --csv >"$data/modes_1.csv"
+"$examples/spectrum" --n 200 --mass-ratio 3 --csv >"$data/modes_3.csv"
+for r in 0.5 1.5; do
+    "$examples/transmission" --csv --omega-ratio "$r" >"$data/lin_$r.csv"
+    "$examples/transmission" --csv --method time --omega-ratio "$r" >"$data/time_$r.csv"
+done
+gnuplot -e "dir='$data'; out='docs/figures/dispersion.svg'; out2='docs/figures/response.svg'" \
+    docs/precompressed_linear.gp
+"$examples/driven_diode" --csv \
+    --amplitudes 0.001,0.003,0.01,0.03,0.1,0.2,0.24,0.26,0.27,0.28,0.3,0.35,0.4,0.5,0.7,1 >"$data/diode.csv"
+"$examples/driven_diode" --amplitudes 0.26,0.3 --spectrum "$data/diode_spectrum.dat" >/dev/null
+gnuplot -e "data='$data/diode.csv'; spectrum='$data/diode_spectrum.dat'; \
+            out='docs/figures/diode_sweep.svg'; out2='docs/figures/diode_spectrum.svg'" docs/precompressed_diode.gp
+
+echo "wrote docs/figures/fig2_alpha30.svg fig3_alpha60.svg fig4_alpha45.svg fig5_junction_alpha30.svg fig6_gamma.svg damping_decay.svg damping_y.svg dispersion.svg response.svg diode_sweep.svg diode_spectrum.svg"

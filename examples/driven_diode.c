@@ -26,7 +26,7 @@
  * Velocity Verlet (the damped law needs velocities) with STEP_OVER_OMEGA /
  * omega_max: phase errors (omega dt)^2 / 24 below 1e-4. */
 #define RAMP_PERIODS 100.0
-#define SETTLE_PERIODS 200.0
+#define SETTLE_PERIODS 1000.0
 #define WINDOW_PERIODS 200
 #define SAMPLES_PER_PERIOD 16
 #define STEP_OVER_OMEGA 0.03
@@ -36,11 +36,13 @@ typedef struct options {
     double defect_ratio, omega_ratio, f0, alpha;
     double amplitudes[MAX_AMPLITUDES];
     int n_amplitudes, csv;
+    const char *spectrum; /* NULL, or the file of the forward runs' force spectra */
 } options;
 
 #define HELP                                                                                 \
     "usage: driven_diode [--n N] [--defect-ratio R] [--defect-at J] [--omega-ratio X]\n"     \
     "                    [--F0 NEWTON] [--alpha A] [--amplitudes A1,A2,...] [--csv]\n"       \
+    "                    [--spectrum FILE]\n"                                                 \
     "A driven granular diode: a precompressed chain with a light defect near one end.\n"     \
     "\n"                                                                                     \
     "Spheres 0 and N+1 (the paper's steel, 5 mm) are fixed, spheres 1..N free, every contact\n" \
@@ -65,6 +67,9 @@ typedef struct options {
     "                     0.001,0.003,0.01,0.02,0.03,0.05,0.07,0.1,0.15,0.2,0.3\n"          \
     "  --csv              the header amplitude_over_delta0,forward_over_F0,reverse_over_F0,\n" \
     "                     ratio,forward_passband,reverse_passband and one row per amplitude\n" \
+    "  --spectrum FILE    write the forward runs' far-sphere force spectra to FILE: per\n"   \
+    "                     amplitude a block '# a/delta0 A' of lines 'omega/omega_c |F_k|/F0'\n" \
+    "                     (one-sided amplitude spectrum), blocks apart by two blank lines\n" \
     "  -h, --help         print this help and exit\n"                                        \
     "\n" CLI_HELP_EXIT_STATUS
 
@@ -100,7 +105,7 @@ static int parse_options(int argc, char **argv, options *o)
                    (strcmp(a, "--n") == 0 || strcmp(a, "--defect-ratio") == 0 ||
                     strcmp(a, "--defect-at") == 0 || strcmp(a, "--omega-ratio") == 0 ||
                     strcmp(a, "--F0") == 0 || strcmp(a, "--alpha") == 0 ||
-                    strcmp(a, "--amplitudes") == 0)) {
+                    strcmp(a, "--amplitudes") == 0 || strcmp(a, "--spectrum") == 0)) {
             return cli_missing_value(PROG, a, "see --help");
         } else if (strcmp(a, "--n") == 0) {
             if (cli_whole(val, 4.0, 1000.0, &x) != 0)
@@ -124,6 +129,10 @@ static int parse_options(int argc, char **argv, options *o)
             if (cli_number(val, &x) != 0 || x < 0.0)
                 return cli_bad_value(PROG, a, val, "Tsuji's alpha must be a finite number >= 0");
             o->alpha = x;
+        } else if (strcmp(a, "--spectrum") == 0) {
+            if (val[0] == '\0')
+                return cli_bad_value(PROG, a, val, "a file name must not be empty");
+            o->spectrum = val;
         } else if (strcmp(a, "--amplitudes") == 0) {
             if (parse_amplitudes(val, o) != 0)
                 return cli_bad_value(PROG, a, val,
@@ -265,7 +274,7 @@ typedef struct transmitted {
 } transmitted;
 
 static int force_spectrum(const scene *s, size_t count, double dt_sample, double *df,
-                          transmitted *out)
+                          transmitted *out, FILE *file, double a)
 {
     double *im = calloc(count, sizeof *im);
     if (!im)
@@ -278,6 +287,14 @@ static int force_spectrum(const scene *s, size_t count, double dt_sample, double
         total += p;
         below += f < s->omega_c ? p : 0.0;
     }
+    if (rc == GRN_OK && file) {
+        fprintf(file, "# a/delta0 %.6g\n", a);
+        for (size_t k = 1; k <= count / 2; k++)
+            fprintf(file, "%.6f %.6e\n",
+                    2.0 * PI * (double)k / ((double)count * dt_sample) / s->omega_c,
+                    2.0 * hypot(df[k], im[k]) / (double)count);
+        fprintf(file, "\n\n");
+    }
     if (rc == GRN_OK) {
         out->rms = sqrt(total) / (double)count; /* Parseval, the mean left out */
         out->passband = total > 0.0 ? below / total : 0.0;
@@ -286,7 +303,8 @@ static int force_spectrum(const scene *s, size_t count, double dt_sample, double
     return rc;
 }
 
-static int run_one(const options *o, const scene *s, int reverse, double a, transmitted *out)
+static int run_one(const options *o, const scene *s, int reverse, double a, transmitted *out,
+                   FILE *file)
 {
     grn_network *net = NULL;
     grn_sim *sim = NULL;
@@ -316,7 +334,7 @@ static int run_one(const options *o, const scene *s, int reverse, double a, tran
         df[j] = (f[0] - o->f0) / o->f0; /* from the static force: no cancellation */
     }
     if (rc == GRN_OK)
-        rc = force_spectrum(s, count, dt_sample, df, out);
+        rc = force_spectrum(s, count, dt_sample, df, out, file, a);
     if (rc != GRN_OK)
         fprintf(stderr, PROG ": %s: the %s run at a = %g delta0 failed: %s\n", grn_strerror(rc),
                 reverse ? "reverse" : "forward", a,
@@ -351,6 +369,11 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": %s: the chain's constants or modes\n", grn_strerror(rc));
         return CLI_EXIT_FAILED;
     }
+    FILE *file = NULL;
+    if (o.spectrum && !(file = fopen(o.spectrum, "w"))) {
+        fprintf(stderr, PROG ": --spectrum: cannot write %s\n", o.spectrum);
+        return CLI_EXIT_FAILED;
+    }
     if (o.csv)
         printf("amplitude_over_delta0,forward_over_F0,reverse_over_F0,ratio,forward_passband,"
                "reverse_passband\n");
@@ -366,9 +389,9 @@ int main(int argc, char **argv)
                "fwd/rev", "fwd pass", "rev pass");
     for (int k = 0; k < o.n_amplitudes && rc == GRN_OK; k++) {
         transmitted fwd, rev;
-        rc = run_one(&o, &s, 0, o.amplitudes[k], &fwd);
+        rc = run_one(&o, &s, 0, o.amplitudes[k], &fwd, file);
         if (rc == GRN_OK)
-            rc = run_one(&o, &s, 1, o.amplitudes[k], &rev);
+            rc = run_one(&o, &s, 1, o.amplitudes[k], &rev, NULL);
         if (rc != GRN_OK)
             break;
         if (o.csv)
@@ -378,6 +401,10 @@ int main(int argc, char **argv)
             printf("%10.4g %14.6e %14.6e %11.4g %9.4f %9.4f\n", o.amplitudes[k], fwd.rms, rev.rms,
                    fwd.rms / rev.rms, fwd.passband, rev.passband);
         fflush(stdout);
+    }
+    if (file && fclose(file) != 0 && rc == GRN_OK) {
+        fprintf(stderr, PROG ": --spectrum: writing %s failed\n", o.spectrum);
+        rc = GRN_EINVAL;
     }
     return rc == GRN_OK ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }
