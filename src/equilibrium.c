@@ -302,10 +302,10 @@ static eq_eval evaluate(problem *p, const double *q, double *R, int with_k)
 static int factor(problem *p, double mu, size_t *weak)
 {
     const size_t w = p->band + 1, n = p->n_dof;
-    double diag_max = 0.0;
+    double largest = 0.0;
     for (size_t d = 0; d < n; d++)
-        diag_max = fmax(diag_max, fabs(p->K[d * w]) + mu);
-    const double floor = PIVOT_ULPS * (double)n * DBL_EPSILON * diag_max;
+        largest = fmax(largest, fabs(p->K[d * w]) + mu);
+    const double floor = PIVOT_ULPS * (double)n * DBL_EPSILON * largest;
     for (size_t d = 0; d < n; d++) {
         const size_t e0 = d > p->band ? d - p->band : 0;
         for (size_t e = e0; e <= d; e++) {
@@ -570,6 +570,7 @@ int grn_equilibrium_solve(const grn_network *net, const grn_equilibrium_options 
                           grn_equilibrium_report *report)
 {
     grn_equilibrium_report local;
+    memset(&local, 0, sizeof local);
     grn_equilibrium_report *rep = report ? report : &local;
     memset(rep, 0, sizeof *rep);
     rep->grain = SIZE_MAX;
@@ -605,6 +606,7 @@ int grn_equilibrium_start(grn_sim *sim, const grn_network *net, const grn_equili
     const grn_equilibrium_options defaults = GRN_EQUILIBRIUM_OPTIONS_INIT;
     const grn_equilibrium_options *o = opts ? opts : &defaults;
     grn_equilibrium_report rep;
+    memset(&rep, 0, sizeof rep);
     size_t n_net = 0, n_sim = 0;
     grn_model model;
     grn_network_grain_count(net, &n_net);
