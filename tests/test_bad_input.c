@@ -35,6 +35,7 @@
 #include "granular/bands.h"
 #include "granular/chain.h"
 #include "granular/eigen.h"
+#include "granular/equilibrium.h"
 #include "granular/force.h"
 #include "granular/integrator.h"
 #include "granular/linchain.h"
@@ -2601,7 +2602,8 @@ MODULE_TEST(SPECTRUM, valid_spectrum)
 
 static const double lc_m[4] = {1e-3, 1e-3, 2e-3, 1e-3}, lc_k[3] = {1e6, 2e6, 1e6};
 static const double lc_c[3] = {0.1, 0.1, 0.2}, lc_neg[3] = {1e6, -1.0, 1e6};
-static const double lc_nan[4] = {1e-3, NAN, 1e-3, 1e-3}, lc_zero[4] = {1e-3, 0.0, 1e-3, 1e-3};
+static const double lc_nan[5] = {1e-3, NAN, 1e-3, 1e-3, 1e-3}, lc_zero[5] = {1e-3, 0.0, 1e-3, 1e-3, 1e-3};
+static const double lc_overlap[5] = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
 
 static grn_linchain lc_chain(void)
 {
@@ -2691,9 +2693,114 @@ static int valid_linchain(fixture *fx)
       return lc_response(fx, lc_chain(), 1e4, GRN_LINCHAIN_DISPLACEMENT, 0, INFINITY);) \
     X(M, resp_resonance, "grn_linchain_response: a one-grain undamped chain at its resonance", GRN_EDOMAIN, ERR_NONE, \
       static const double one = 1.0; grn_linchain c = GRN_LINCHAIN_INIT; c.n = 1; c.mass = &one; c.wall_stiffness[0] = 4.0; \
-      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);)
+      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);) \
+    X(M, nl_null, "grn_linchain_nonlinear_error: chain NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_linchain_nonlinear_error(NULL, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_null, "grn_linchain_nonlinear_error: overlap NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, NULL, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_nan, "grn_linchain_nonlinear_error: an overlap NaN", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_nan, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_zero, "grn_linchain_nonlinear_error: an overlap 0", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_zero, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_size, "grn_linchain_nonlinear_error: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_linchain c = lc_chain(); c.struct_size = 0; return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_grain, "grn_linchain_nonlinear_error: grain 4 of 4", GRN_ERANGE, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 4, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_omega_neg, "grn_linchain_nonlinear_error: omega -1", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, -1.0, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);)
 
 MODULE_TEST(LINCHAIN, valid_linchain)
+
+/* ------------------------------------------------------------------------ */
+/* equilibrium.h                                                            */
+
+/* grn_equilibrium_solve() on the fixture's chain with options o. */
+static int eq_solve(fixture *fx, grn_equilibrium_options o)
+{
+    grn_equilibrium_report rep;
+    return grn_equilibrium_solve(fx->net, &o, fx->out.arr[0], &rep);
+}
+
+static const double eq_nan_force[16] = {0.0, NAN};
+static const double eq_push[16] = {1.0, 0.0};
+
+static int valid_equilibrium(fixture *fx)
+{
+    /* the chain's last grain pushed toward a wall-less first: it escapes
+     * along with the rest (no equilibrium), reported as such */
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = eq_push;
+    double u[16];
+    const int rc = grn_equilibrium_solve(fx->net, &o, u, NULL);
+    return rc == GRN_EDOMAIN ? GRN_OK : GRN_EINVAL;
+}
+
+#define EQ_WITH(field, value)                                                  \
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;                  \
+    o.field = value;                                                           \
+    return eq_solve(fx, o);
+
+#define EQUILIBRIUM_CASES(X, M)                                                \
+    X(M, solve_net_null, "grn_equilibrium_solve: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_u_null, "grn_equilibrium_solve: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, NULL, NULL);) \
+    X(M, solve_size, "grn_equilibrium_solve: struct_size 0", GRN_EVERSION, ERR_NONE, EQ_WITH(struct_size, 0)) \
+    X(M, solve_model, "grn_equilibrium_solve: model 7", GRN_EINVAL, ERR_NONE, EQ_WITH(model, (grn_model)7)) \
+    X(M, solve_tol_zero, "grn_equilibrium_solve: tolerance 0", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, 0.0)) \
+    X(M, solve_tol_nan, "grn_equilibrium_solve: tolerance NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, NAN)) \
+    X(M, solve_iter_zero, "grn_equilibrium_solve: max_iterations 0", GRN_EINVAL, ERR_NONE, EQ_WITH(max_iterations, 0u)) \
+    X(M, solve_accel_inf, "grn_equilibrium_solve: body acceleration +inf", GRN_EINVAL, ERR_NONE, EQ_WITH(body_accel[1], INFINITY)) \
+    X(M, solve_force_nan, "grn_equilibrium_solve: a force NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(force, eq_nan_force)) \
+    X(M, solve_escape, "grn_equilibrium_solve: a free chain pushed (no equilibrium)", GRN_EDOMAIN, ERR_NONE, EQ_WITH(force, eq_push)) \
+    X(M, solve_mechanism, "grn_equilibrium_solve: an unloaded free chain (a mechanism)", GRN_EUNSTABLE, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_empty, "grn_equilibrium_solve: an empty network", GRN_EINVAL, ERR_NONE, \
+      grn_network *empty = NULL; int rc = grn_network_create(&empty); \
+      if (rc == GRN_OK) rc = grn_equilibrium_solve(empty, NULL, fx->out.arr[0], NULL); \
+      grn_network_destroy(empty); return rc;) \
+    X(M, start_sim_null, "grn_equilibrium_start: sim NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(NULL, fx->net, NULL, fx->out.arr[0]);) \
+    X(M, start_net_null, "grn_equilibrium_start: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, NULL, NULL, fx->out.arr[0]);) \
+    X(M, start_u_null, "grn_equilibrium_start: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, fx->net, NULL, NULL);) \
+    X(M, start_model, "grn_equilibrium_start: options of the planar model on an axial simulation", GRN_EINVAL, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = GRN_MODEL_PLANAR; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, start_other_net, "grn_equilibrium_start: the Y's network on the chain's simulation", GRN_EINVAL, ERR_SIM, \
+      static const double u[2 * 1000]; return grn_equilibrium_start(fx->sim, fx->ynet, NULL, u);) \
+    X(M, start_size, "grn_equilibrium_start: struct_size 0", GRN_EVERSION, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, dofs_count_null, "grn_equilibrium_dofs: count NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(fx->net, NULL, NULL, fx->out.z, fx->out.d);) \
+    X(M, dofs_net_null, "grn_equilibrium_dofs: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(NULL, NULL, &fx->out.z[0], NULL, NULL);) \
+    X(M, dofs_size, "grn_equilibrium_dofs: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      return grn_equilibrium_dofs(fx->net, &o, &fx->out.z[0], NULL, NULL);) \
+    X(M, stiff_u_null, "grn_equilibrium_stiffness: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_stiffness(fx->net, NULL, NULL, fx->out.arr[0]);) \
+    X(M, stiff_k_null, "grn_equilibrium_stiffness: K NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_stiffness(fx->net, NULL, u, NULL);) \
+    X(M, stiff_u_nan, "grn_equilibrium_stiffness: a displacement NaN", GRN_EINVAL, ERR_NONE, \
+      static const double u[16] = {NAN}; static double k[64]; return grn_equilibrium_stiffness(fx->net, NULL, u, k);) \
+    X(M, stiff_model, "grn_equilibrium_stiffness: model 7", GRN_EINVAL, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = (grn_model)7; \
+      static const double u[16]; static double k[64]; return grn_equilibrium_stiffness(fx->net, &o, u, k);) \
+    X(M, modes_omega_null, "grn_equilibrium_modes: omega NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_modes(fx->net, NULL, u, NULL, NULL);) \
+    X(M, modes_u_null, "grn_equilibrium_modes: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_modes(fx->net, NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, modes_no_dofs, "grn_equilibrium_modes: a network of one fixed grain", GRN_EDOMAIN, ERR_NONE, \
+      grn_network *one = NULL; const double x[2] = {0.0, 0.0}; int rc = grn_network_create(&one); \
+      if (rc == GRN_OK) rc = grn_network_add_grain(one, 1.0, 1.0, x, NULL, NULL); \
+      if (rc == GRN_OK) rc = grn_network_fix_grain(one, 0); \
+      static const double u[2]; if (rc == GRN_OK) rc = grn_equilibrium_modes(one, NULL, u, fx->out.arr[0], NULL); \
+      grn_network_destroy(one); return rc;)
+
+MODULE_TEST(EQUILIBRIUM, valid_equilibrium)
 
 int main(void)
 {
@@ -2706,6 +2813,7 @@ int main(void)
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
+        cmocka_unit_test(test_EQUILIBRIUM),
         cmocka_unit_test(test_RESTITUTION),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
