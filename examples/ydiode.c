@@ -47,6 +47,8 @@
 #define DRIFT_WARN 1e-3      /* gamma_T still moving by more than this: "not settled" */
 #define CLEAN_WARN 1e-6      /* far-end or tail energy fraction worth a warning */
 #define AUTO_TARGET 1e-6     /* --dt auto: largest error of gamma_T */
+#define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
+#define CONVERGED_N_MAX 12800 /* converged: longest chain the doubling goes to */
 
 enum { DIR_PLUS = 1, DIR_MINUS = 2, DIR_SINGLE = 4 };
 
@@ -66,7 +68,13 @@ typedef struct args {
     double settle; /* --settle: t_end - t0 in tau */
     int law;       /* LAW_HERTZ, LAW_TSUJI or LAW_KK */
     double e, A;   /* --e (tsuji's restitution), --A (kk's constant, s) */
+    int protocol;  /* PROTOCOL_CONVERGED or PROTOCOL_PAPER */
+    size_t n_out;  /* converged: output chain grains at the first try */
+    double cap;    /* converged: longest run after t0, tau */
+    int fast;      /* --fast: method and step from the library's advice */
 } args;
+
+enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
 
 enum { LAW_HERTZ, LAW_TSUJI, LAW_KK };
 static const char *const law_names[] = {"hertz", "tsuji", "kk"};
@@ -346,6 +354,28 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
     }
     if (strcmp(opt, "--shard") == 0)
         return parse_shard(val, a);
+    if (strcmp(opt, "--protocol") == 0) {
+        if (strcmp(val, "converged") == 0 || strcmp(val, "paper") == 0) {
+            a->protocol = val[0] == 'p' ? PROTOCOL_PAPER : PROTOCOL_CONVERGED;
+            return 0;
+        }
+        return cli_bad_value(PROG, opt, val, "the protocol must be converged or paper");
+    }
+    if (strcmp(opt, "--n-out") == 0) {
+        rc = parse_count(opt, val, 2, CONVERGED_N_MAX,
+                         "output chain grains must be a whole number from 2 to 12800", &x);
+        if (rc == 0)
+            a->n_out = (size_t)x;
+        return rc;
+    }
+    if (strcmp(opt, "--cap") == 0) {
+        if (cli_number(val, &x) != 0 || !(x > GRN_TRANSMISSION_WINDOW_TAU) || !isfinite(x))
+            return cli_bad_value(PROG, opt, val,
+                                 "the cap must be a number of time units tau above the 10 tau "
+                                 "of the settling window");
+        a->cap = x;
+        return 0;
+    }
     /* --trace, --junction-trace */
     if (val[0] == '\0')
         return cli_bad_value(PROG, opt, val, "needs a file name");
@@ -395,6 +425,9 @@ static const char *value_needed(const char *opt)
                   {"--A", "a time in seconds >= 0"},
                   {"--threads", "a number of threads"},
                   {"--shard", "K/N"},
+                  {"--protocol", "converged or paper"},
+                  {"--n-out", "a number of grains per output chain"},
+                  {"--cap", "a number of time units tau"},
                   {"--trace", "a file name"},
                   {"--junction-trace", "a file name"}};
     for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
@@ -440,6 +473,12 @@ typedef struct row {
     grn_yjunction_scene scene;
     grn_scene_result r;
     double gamma_t_theory, gamma_r_theory; /* NaN for the single-branch scene */
+    /* the converged protocol: its verdict, and the chains it needed */
+    int settled;
+    unsigned reasons;
+    double t_end_tau;
+    size_t n_incident, n_output;
+    int converged; /* 1: measured by the converged protocol */
 } row;
 
 static int fail_run(const char *what, double alpha, grn_yjunction_scene scene, int rc,
@@ -755,6 +794,153 @@ static int measure_row(const args *a, row *w, const outputs *out)
     return status;
 }
 
+/* ---- the converged protocol (transmission.h) -------------------------------------------- */
+
+
+/* The model of a converged run: planar (exact) unless axial is asked for. */
+static grn_model converged_model(const args *a)
+{
+    return a->model == GRN_SCENE_MODEL_AXIAL ? GRN_MODEL_AXIAL : GRN_MODEL_PLANAR;
+}
+
+static int build_y_sized(const args *a, double alpha, size_t n_main, size_t n_branch,
+                         grn_network **net, grn_yjunction_layout *y)
+{
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = alpha;
+    yo.n_main = n_main;
+    yo.n_branch = n_branch;
+    int rc = make_law(a, &yo.law);
+    if (rc == GRN_OK)
+        rc = grn_network_create(net);
+    if (rc == GRN_OK)
+        rc = grn_yjunction_add(*net, &yo, y);
+    if (rc != GRN_OK)
+        fprintf(stderr, PROG ": alpha %g: building the Y: %s: %s\n", alpha, grn_strerror(rc),
+                *net ? grn_network_last_error(*net) : "");
+    return rc;
+}
+
+/* The transmission options of a Y's scene: its incident chains, its output
+ * chains as ports and grain 0 as the junction. */
+static grn_transmission_options converged_options(const args *a, const grn_yjunction_layout *y,
+                                                  grn_yjunction_scene scene)
+{
+    grn_yjunction_roles roles;
+    grn_yjunction_scene_roles(scene, &roles);
+    grn_transmission_options to = GRN_TRANSMISSION_OPTIONS_INIT;
+    to.n_incident = roles.n_incident;
+    for (size_t k = 0; k < roles.n_incident; k++)
+        to.incident[k] = y->chain[roles.incident[k]];
+    to.n_ports = roles.n_output;
+    for (size_t k = 0; k < roles.n_output; k++)
+        to.port[k] = y->region[roles.output[k]];
+    to.junction_region = y->junction_region;
+    to.vimp = a->vimp;
+    to.cap_tau = a->cap;
+    return to;
+}
+
+/* The scene result's fields the tables print, from a transmission result and
+ * the simulation at its end. */
+static void converged_fill(const args *a, grn_sim *sim, const grn_yjunction_layout *y,
+                           const grn_transmission_result *t, row *w)
+{
+    grn_yjunction_roles roles;
+    grn_yjunction_scene_roles(w->scene, &roles);
+    grn_scene_result *r = &w->r;
+    r->scene = w->scene;
+    grn_sim_model(sim, &r->model);
+    r->gamma_t = t->gamma_t;
+    r->gamma_r = t->gamma_r;
+    r->gamma_j = t->gamma_j;
+    r->e_incident = t->e_incident;
+    r->e_striker = 0.0;
+    for (size_t k = 0; k < roles.n_incident; k++)
+        r->e_striker += 0.5 * y->mass[roles.incident[k]] * a->vimp * a->vimp;
+    r->leading_fraction = t->e_incident / r->e_striker;
+    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
+        grn_probe_region_energy(sim, y->region[c], &r->e_chain[c]);
+    r->e_junction = t->gamma_j * t->e_incident;
+    r->energy_error = t->energy_error;
+    grn_sim_junction_displacement(sim, &r->junction_disp_over_d);
+    r->gamma_t_drift = t->drift;
+    r->approaching_fraction = t->approaching_fraction;
+    r->far_end_fraction = t->far_end_fraction;
+    r->tail_exchange = t->tail_exchange;
+    r->tau = t->tau;
+    r->t0 = t->t0;
+    r->t_end = t->t_end;
+    r->steps += t->steps;
+    r->cpu_s += t->cpu_s;
+    r->runs++;
+    w->converged = 1;
+    w->settled = t->settled;
+    w->reasons = t->reasons;
+    w->t_end_tau = t->t_end_tau;
+}
+
+/* One converged measurement on a Y with incident chains of n_in grains and
+ * output chains of n_out. */
+static int converged_once(const args *a, row *w, size_t n_in, size_t n_out)
+{
+    const int minus = w->scene == GRN_YJUNCTION_MINUS, plus = w->scene == GRN_YJUNCTION_PLUS;
+    const size_t n_main = minus ? n_in : n_out, n_branch = plus ? n_in : n_out;
+    grn_network *net = NULL;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_sim *sim = NULL;
+    int rc = build_y_sized(a, w->alpha, n_main, n_branch, &net, &y);
+    if (rc != GRN_OK) {
+        grn_network_destroy(net);
+        return CLI_EXIT_FAILED;
+    }
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.model = converged_model(a);
+    so.integrator = a->integrator;
+    so.dt = a->dt;
+    so.sleep = !a->dense;
+    rc = grn_sim_create(&sim, net, &so);
+    int status = 0;
+    if (rc != GRN_OK)
+        status = fail_run("creating the simulation", w->alpha, w->scene, rc, NULL);
+    grn_transmission_options to = converged_options(a, &y, w->scene);
+    grn_transmission_result t = GRN_TRANSMISSION_RESULT_INIT;
+    if (status == 0 && (rc = grn_transmission_measure(sim, net, &to, &t)) != GRN_OK) {
+        status = fail_run("the measurement", w->alpha, w->scene, rc, grn_sim_last_error(sim));
+        explain_failure(a, &y);
+    }
+    if (status == 0) {
+        converged_fill(a, sim, &y, &t, w);
+        w->n_incident = n_in;
+        w->n_output = n_out;
+    }
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return status;
+}
+
+/* Converged: measure, and where a far end or the striker's tail spoiled the
+ * run before it settled, double the chains concerned and measure again. */
+static int converged_row(const args *a, row *w)
+{
+    size_t n_in = a->n, n_out = a->n_out;
+    w->r.steps = 0;
+    w->r.cpu_s = 0.0;
+    w->r.runs = 0;
+    for (;;) {
+        int status = converged_once(a, w, n_in, n_out);
+        if (status != 0 || w->settled)
+            return status;
+        const int far = (w->reasons & GRN_TRANSMISSION_FAR_END) != 0;
+        const int tail = (w->reasons & GRN_TRANSMISSION_TAIL) != 0;
+        if ((!far && !tail) || (far && 2 * n_out > CONVERGED_N_MAX) ||
+            (tail && 2 * n_in > CONVERGED_N_MAX))
+            return 0;
+        n_out = far ? 2 * n_out : n_out;
+        n_in = tail ? 2 * n_in : n_in;
+    }
+}
+
 /* ---- output ---------------------------------------------------------------------------- */
 
 static const char *model_of(const row *w)
@@ -770,11 +956,35 @@ static double dissipated_share(const grn_scene_result *r)
     return 1.0 - r->gamma_t - r->gamma_r - r->gamma_j;
 }
 
+/* A '*' after gamma_T when it had not settled. */
+static int unsettled(const grn_scene_result *r)
+{
+    return fabs(r->gamma_t_drift) > DRIFT_WARN || r->approaching_fraction > DRIFT_WARN;
+}
+
+
+static int row_unsettled(const row *w) { return w->converged ? !w->settled : unsettled(&w->r); }
+
+/* The reasons a converged row is not settled, joined by ';' ("" if none;
+ * "-" for the paper protocol, whose verdict has no reasons). */
+static const char *reason_list(const row *w, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s", w->converged ? "" : "-");
+    for (unsigned bit = 1; w->converged && bit <= GRN_TRANSMISSION_ENERGY_ERROR; bit <<= 1)
+        if (w->reasons & bit) {
+            size_t used = strlen(buf);
+            snprintf(buf + used, size - used, "%s%s", used ? ";" : "",
+                     grn_transmission_reason_name(bit));
+        }
+    return buf;
+}
+
 static void print_csv(const args *a, const row *rows, size_t n)
 {
     if (a->shard_k == 1)
         printf("alpha_deg,direction,model,integrator,dt_s,gamma_T,gamma_R,gamma_J,gamma_T_theory,"
-               "leading_fraction,energy_error,junction_disp_over_d,steps,cpu_s%s\n",
+               "leading_fraction,energy_error,junction_disp_over_d,steps,cpu_s%s,protocol,"
+               "settled,reasons,t_end_tau,n_incident,n_output\n",
                a->law != LAW_HERTZ ? ",gamma_D" : "");
     for (size_t k = 0; k < n; k++) {
         const row *w = &rows[k];
@@ -785,7 +995,11 @@ static void print_csv(const args *a, const row *rows, size_t n)
                w->r.steps, w->r.cpu_s);
         if (a->law != LAW_HERTZ)
             printf(",%.9f", dissipated_share(&w->r));
-        printf("\n");
+        char reasons[128];
+        printf(",%s,%d,%s,%.2f,%zu,%zu\n", w->converged ? "converged" : "paper",
+               !row_unsettled(w), reason_list(w, reasons, sizeof reasons),
+               w->converged ? w->t_end_tau : (w->r.t_end - w->r.t0) / w->r.tau,
+               w->converged ? w->n_incident : a->n, w->converged ? w->n_output : a->n);
     }
 }
 
@@ -806,13 +1020,7 @@ static void print_header(const args *a, const row *first)
 
 static double eta_of(double tm, double tp) { return (tm - tp) / (tm + tp); }
 
-/* A '*' after gamma_T when it had not settled. */
-static int unsettled(const grn_scene_result *r)
-{
-    return fabs(r->gamma_t_drift) > DRIFT_WARN || r->approaching_fraction > DRIFT_WARN;
-}
-
-static char settled_mark(const row *w) { return unsettled(&w->r) ? '*' : ' '; }
+static char settled_mark(const row *w) { return row_unsettled(w) ? '*' : ' '; }
 
 static void print_pair_table(const row *rows, size_t n)
 {
@@ -902,7 +1110,7 @@ static void print_summary(const row *rows, size_t n)
         lin = fmax(lin, r->model == GRN_MODEL_AXIAL ? r->linearisation_error : 0.0);
         drift = fmax(drift, fabs(r->gamma_t_drift));
         clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
-        n_unsettled += unsettled(r);
+        n_unsettled += row_unsettled(&rows[k]);
         approaching = fmax(approaching, r->approaching_fraction);
         planar += r->model == GRN_MODEL_PLANAR;
         cpu += r->cpu_s;
@@ -1022,6 +1230,12 @@ static int sweep_rows(const args *a, row *rows, size_t n)
 
 static int run_all(const args *a, row *rows, size_t *n_rows, const outputs *out)
 {
+    if (a->protocol == PROTOCOL_CONVERGED) {
+        for (size_t i = 0; i < *n_rows; i++)
+            if (converged_row(a, &rows[i]) != 0)
+                return CLI_EXIT_FAILED;
+        return 0;
+    }
     if (!out->trace && !out->junction)
         return sweep_rows(a, rows, *n_rows);
     int progress = isatty(fileno(stderr));
@@ -1041,7 +1255,8 @@ int main(int argc, char **argv)
 {
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
-              GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7};
+              GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
+              GRN_TRANSMISSION_CAP_TAU, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;

@@ -27,6 +27,7 @@
 #include "granular/scene.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
+#include "granular/transmission.h"
 #include "granular/restitution.h"
 #include "granular/eigen.h"
 #include "granular/bands.h"
