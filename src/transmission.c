@@ -167,6 +167,7 @@ typedef struct run {
     double e_inc, e_rest, e_tail0, d0;
     double energy_error;
     int arrived;
+    int tail_seen; /* the striker's tail came in past grain lead_grains */
     unsigned long long steps0; /* the integrator's steps after the reset */
 } run;
 
@@ -361,30 +362,88 @@ static int junction_contacts(const run *x, double *approaching, int *any_closed)
     return GRN_OK;
 }
 
+/* Kinetic energy of grain lead_grains of the incident chains while it moves
+ * toward the junction (v . axis < 0, the axis pointing from grain 1 to grain
+ * n), J. The leading wave has passed it by t0 and a reflected wave moves it
+ * away from the junction, so this is the striker's tail coming in. */
+static int tail_inflow(const run *x, double *e)
+{
+    *e = 0.0;
+    for (size_t k = 0; k < x->o->n_incident; k++) {
+        const size_t g = x->inc_first[k] + x->o->lead_grains - 1;
+        double v[2], axis[2], m;
+        grn_sim_chain(x->sim, x->o->incident[k], NULL, NULL, axis);
+        grn_sim_grain(x->sim, g, &m, NULL, NULL);
+        int rc = grn_sim_velocity(x->sim, g, v);
+        if (rc != GRN_OK)
+            return rc;
+        if (v[0] * axis[0] + v[1] * axis[1] < 0.0)
+            *e += 0.5 * m * (v[0] * v[0] + v[1] * v[1]);
+    }
+    *e /= x->e_inc;
+    return GRN_OK;
+}
+
+/* Energy on its way into the junction along the chains: for grains 2 ..
+ * lead_grains of every chain that move toward the chain's start (v . axis
+ * < 0) faster than their neighbour nearer the start, 1/2 mu w^2 with w
+ * that closing speed, J. A wave running out of the junction moves its
+ * grains away from it, and a chain drifting as a whole closes no gap; grain
+ * 1 and the junction are junction_contacts()' part. */
+static int inbound_energy(const run *x, double *e)
+{
+    size_t chains;
+    grn_sim_chain_count(x->sim, &chains);
+    *e = 0.0;
+    for (size_t c = 0; c < chains; c++) {
+        size_t first, n;
+        double axis[2], v_near[2], m_near;
+        grn_sim_chain(x->sim, c, &first, &n, axis);
+        const size_t end = first + (n < x->o->lead_grains ? n : x->o->lead_grains);
+        int rc = grn_sim_velocity(x->sim, first, v_near);
+        grn_sim_grain(x->sim, first, &m_near, NULL, NULL);
+        for (size_t g = first + 1; g < end && rc == GRN_OK; g++) {
+            double v[2], m;
+            rc = grn_sim_velocity(x->sim, g, v);
+            grn_sim_grain(x->sim, g, &m, NULL, NULL);
+            const double along = v[0] * axis[0] + v[1] * axis[1];
+            const double w = (v_near[0] - v[0]) * axis[0] + (v_near[1] - v[1]) * axis[1];
+            if (along < 0.0 && w > 0.0)
+                *e += 0.5 * m * m_near / (m + m_near) * w * w;
+            v_near[0] = v[0];
+            v_near[1] = v[1];
+            m_near = m;
+        }
+        if (rc != GRN_OK)
+            return rc;
+    }
+    return GRN_OK;
+}
+
 /* What one check sees. */
 typedef struct check {
     double *shares; /* into the history ring */
     double approaching, far_end, tail, junction;
+    double tail_inflow; /* tail_inflow() over E^I */
     int junction_closed;
 } check;
 
-static int take_snapshot(run *x)
+/* Grain energies, and the ledger: its dissipation and its closure, the
+ * energy error grn_probe_energy_error() reports. */
+static int take_snapshot(run *x, grn_ledger *led)
 {
     int rc = grn_probe_grain_energies(x->sim, x->e);
-    double err;
     if (rc == GRN_OK)
-        rc = grn_probe_energy_error(x->sim, &err);
-    if (rc == GRN_OK && err > x->energy_error)
-        x->energy_error = err;
+        rc = grn_sim_ledger(x->sim, led);
+    if (rc == GRN_OK && fabs(led->closure) > x->energy_error)
+        x->energy_error = fabs(led->closure);
     return rc;
 }
 
 static int measure_check(run *x, check *c)
 {
-    int rc = take_snapshot(x);
     grn_ledger led;
-    if (rc == GRN_OK)
-        rc = grn_sim_ledger(x->sim, &led);
+    int rc = take_snapshot(x, &led);
     if (rc == GRN_OK)
         rc = junction_contacts(x, &c->approaching, &c->junction_closed);
     if (rc != GRN_OK)
@@ -404,11 +463,20 @@ static int measure_check(run *x, check *c)
         far += x->e[x->far[k]];
     c->far_end = far / x->e_inc;
     c->tail = (incident_energy(x, o->lead_grains + 1, 0) - x->e_tail0) / x->e_inc;
-    c->approaching /= x->e_inc;
+    rc = tail_inflow(x, &c->tail_inflow);
+    if (rc != GRN_OK)
+        return rc;
+    double inbound;
+    rc = inbound_energy(x, &inbound);
+    if (rc != GRN_OK)
+        return rc;
+    c->approaching = (c->approaching + inbound) / x->e_inc;
     /* the wave has reached the junction or a port: before that the partition
      * is steady without meaning anything */
     if (into + c->junction > o->tolerance)
         x->arrived = 1;
+    if (c->tail_inflow > o->tolerance)
+        x->tail_seen = 1;
     return GRN_OK;
 }
 
@@ -444,7 +512,7 @@ static unsigned open_reasons(const run *x, const check *c, double drift)
         r |= GRN_TRANSMISSION_JUNCTION_HELD;
     if (c->far_end > tol)
         r |= GRN_TRANSMISSION_FAR_END;
-    if (c->tail < -tol)
+    if (x->tail_seen)
         r |= GRN_TRANSMISSION_TAIL;
     return r;
 }
@@ -480,9 +548,7 @@ static int start(run *x, double *t0)
                                  NULL);
     grn_ledger led;
     if (rc == GRN_OK)
-        rc = take_snapshot(x);
-    if (rc == GRN_OK)
-        rc = grn_sim_ledger(x->sim, &led);
+        rc = take_snapshot(x, &led);
     if (rc != GRN_OK)
         return rc;
     x->e_inc = incident_energy(x, 1, x->o->lead_grains);

@@ -62,7 +62,7 @@ extern "C" {
 /** Default longest run after t0, in tau. */
 #define GRN_TRANSMISSION_CAP_TAU 2000.0
 /** Default interval between partition checks, in tau. */
-#define GRN_TRANSMISSION_CHECK_TAU 0.5
+#define GRN_TRANSMISSION_CHECK_TAU 1.0
 
 /** How the incident waves are launched. */
 typedef enum grn_transmission_launch_kind {
@@ -110,7 +110,7 @@ typedef struct grn_transmission_options {
     double tolerance;   /**< settling tolerance over E^I, finite, > 0; default 1e-5 */
     double window_tau;  /**< steadiness window, tau, finite, > 0; default 10 */
     double cap_tau;     /**< longest run after t0, tau, finite, > window_tau; default 2000 */
-    double check_tau;   /**< check interval, tau, finite, 0 < check_tau <= window_tau; default 0.5 */
+    double check_tau;   /**< check interval, tau, finite, 0 < check_tau <= window_tau; default 1 */
     /** > 0: end exactly at t0 + fixed_tau (finite, > window_tau); 0 (default): adaptive */
     double fixed_tau;
     /** time unit, s; 0 (default): from the first incident chain's first contact and grain
