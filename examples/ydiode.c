@@ -47,6 +47,9 @@
 #define DRIFT_WARN 1e-3      /* gamma_T still moving by more than this: "not settled" */
 #define CLEAN_WARN 1e-6      /* far-end or tail energy fraction worth a warning */
 #define AUTO_TARGET 1e-6     /* --dt auto: largest error of gamma_T */
+#define CLAIMED_ACCURACY 1e-5 /* the tables' 5 decimals and the converged tolerance */
+#define FAST_TARGET 2e-6     /* --fast: the advised step's error of gamma_T (a margin of 5) */
+#define EXIT_FLAGGED 3       /* the table is printed, but a row is flagged */
 #define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
 #define CONVERGED_N_MAX 12800 /* converged: longest chain the doubling goes to */
 
@@ -72,6 +75,7 @@ typedef struct args {
     size_t n_out;  /* converged: output chain grains at the first try */
     double cap;    /* converged: longest run after t0, tau */
     int fast;      /* --fast: method and step from the library's advice */
+    int dt_given, integrator_given; /* --dt, --integrator on the command line */
 } args;
 
 enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
@@ -160,7 +164,10 @@ static void print_help(void)
            "                         the partition was measured (the striker's tail included)\n"
            "  model                  the geometric model the numbers come from\n"
            "  MC, TBC, BBC           main chain, top and bottom branch chains\n"
-           "\n" CLI_HELP_EXIT_STATUS);
+           "\n" CLI_HELP_EXIT_STATUS
+           "  3   the table was printed, but a row is flagged: its energy error exceeds the\n"
+           "      table's accuracy (1e-5; '!' after gT), or a converged row did not settle\n"
+           "      ('*' after gT)\n");
 }
 
 static int alpha_in_range(double a)
@@ -300,8 +307,10 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         return grn_scene_model_find(val, &a->model) == GRN_OK
                    ? 0
                    : cli_bad_value(PROG, opt, val, "must be axial, planar or auto");
-    if (strcmp(opt, "--integrator") == 0)
+    if (strcmp(opt, "--integrator") == 0) {
+        a->integrator_given = 1;
         return parse_integrator(val, a);
+    }
     if (strcmp(opt, "--n") == 0) {
         char rule[160];
         snprintf(rule, sizeof rule,
@@ -313,6 +322,7 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         return rc;
     }
     if (strcmp(opt, "--dt") == 0) {
+        a->dt_given = 1;
         a->dt_auto = strcmp(val, "auto") == 0;
         return a->dt_auto ? 0
                           : parse_positive(opt, val, "the time step must be a number of seconds "
@@ -404,6 +414,67 @@ static int advised_step(args *a)
     return cli_bad_value(PROG, "--dt", "auto", rule);
 }
 
+/* Force evaluations per step of a fixed-step method, counted on two grains
+ * in contact. */
+static double evals_per_step(const grn_integrator_type *type)
+{
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 2;
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.integrator = type;
+    so.sleep = 0;
+    grn_integrator_stats st = {0, 0, 0};
+    int rc = grn_network_create(&net);
+    if (rc == GRN_OK)
+        rc = grn_chain_add(net, &spec, NULL);
+    if (rc == GRN_OK)
+        rc = grn_sim_create(&sim, net, &so);
+    if (rc == GRN_OK)
+        rc = grn_sim_strike_chain(sim, 0, 1.0);
+    if (rc == GRN_OK)
+        rc = grn_sim_step(sim, 16);
+    if (rc == GRN_OK)
+        rc = grn_sim_stats(sim, &st);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return rc == GRN_OK && st.steps > 0 ? (double)st.force_evals / (double)st.steps : INFINITY;
+}
+
+/* --fast: of the fixed-step methods that let grains sleep (long chains stay
+ * cheap) and have the library's advice, the one
+ * with the fewest force evaluations per unit time at the step it advises
+ * for FAST_TARGET in gamma_T and CLAIMED_ACCURACY / 10 in the energy. */
+static int fast_choice(args *a)
+{
+    const grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    grn_force_law law;
+    double tau, best_cost = INFINITY;
+    int rc = grn_force_law_hertz(a->k, &law);
+    if (rc == GRN_OK)
+        rc = grn_stepsize_tau(&law, yo.mass, a->vimp, &tau);
+    for (size_t i = 0; rc == GRN_OK && i < grn_integrator_type_count(); i++) {
+        const grn_integrator_type *t;
+        double dt_gamma, dt_energy;
+        if (grn_integrator_type_at(i, &t) != GRN_OK || (t->flags & GRN_INTEGRATOR_ADAPTIVE) ||
+            !(t->flags & GRN_INTEGRATOR_SPARSE) ||
+            grn_stepsize_advise(t, GRN_STEPSIZE_TRANSMISSION, tau, FAST_TARGET, &dt_gamma) != GRN_OK ||
+            grn_stepsize_advise(t, GRN_STEPSIZE_ENERGY, tau, 0.1 * CLAIMED_ACCURACY, &dt_energy) !=
+                GRN_OK)
+            continue;
+        const double dt = fmin(dt_gamma, dt_energy), cost = evals_per_step(t) / dt;
+        if (cost < best_cost) {
+            best_cost = cost;
+            a->integrator = t;
+            a->dt = dt;
+        }
+    }
+    if (rc == GRN_OK && isfinite(best_cost))
+        return 0;
+    return cli_bad_value(PROG, "--fast", "", "the library has no step-size advice for this scene");
+}
+
 /* What the options that take a value (parse_valued()) need, or NULL for
  * any other argument. */
 static const char *value_needed(const char *opt)
@@ -450,6 +521,10 @@ static int parse_args(int argc, char **argv, args *a)
             a->dense = 1;
             continue;
         }
+        if (strcmp(opt, "--fast") == 0) {
+            a->fast = 1;
+            continue;
+        }
         if (cli_is_help(opt)) {
             print_help();
             return -1;
@@ -463,6 +538,12 @@ static int parse_args(int argc, char **argv, args *a)
         if (rc != 0)
             return rc;
     }
+    if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
+        return cli_bad_value(PROG, "--fast", "",
+                             "--fast chooses the method and the step of the converged protocol: "
+                             "give it without --dt, --integrator and --protocol paper");
+    if (a->fast)
+        return fast_choice(a);
     return a->dt_auto ? advised_step(a) : 0;
 }
 
@@ -1006,21 +1087,43 @@ static void print_csv(const args *a, const row *rows, size_t n)
 static void print_header(const args *a, const row *first)
 {
     printf("Solitary waves through the symmetric Y-shaped chain (quasi-particle theory beside)\n");
-    printf("  N = %zu grains per chain, d = 5.0 mm, m = 0.517 g, k = %.4g N/m^1.5, "
-           "v_imp = %g m/s\n",
-           a->n, a->k, a->vimp);
+    if (a->protocol == PROTOCOL_CONVERGED)
+        printf("  converged protocol: energies once the partition is steady to %g of E^I over %g "
+               "tau\n  (at most %g tau after t0); incident chains of %zu grains, output chains "
+               "of %zu, doubled\n  where a far end or the striker's tail is reached; d = 5.0 mm, "
+               "m = 0.517 g,\n  k = %.4g N/m^1.5, v_imp = %g m/s\n",
+               GRN_TRANSMISSION_TOLERANCE, GRN_TRANSMISSION_WINDOW_TAU, a->cap, a->n, a->n_out,
+               a->k, a->vimp);
+    else
+        printf("  N = %zu grains per chain, d = 5.0 mm, m = 0.517 g, k = %.4g N/m^1.5, "
+               "v_imp = %g m/s\n",
+               a->n, a->k, a->vimp);
     if (a->law == LAW_TSUJI)
         printf("  damped contacts: Tsuji, restitution e = %g\n", a->e);
     else if (a->law == LAW_KK)
         printf("  damped contacts: Kuwabara-Kono, A = %g s\n", a->A);
-    printf("  integrator %s, dt = %g s, model %s; tau = %.4g us, energies %g tau after t0\n\n",
-           a->integrator->name, a->dt, grn_scene_model_name(a->model), first->r.tau * 1e6,
-           a->settle);
+    if (a->protocol == PROTOCOL_CONVERGED)
+        printf("  integrator %s, dt = %g s%s, model %s; tau = %.4g us\n\n", a->integrator->name,
+               a->dt, a->fast ? " (--fast: the library's advice)" : "",
+               first->r.model == GRN_MODEL_AXIAL ? "axial" : "planar", first->r.tau * 1e6);
+    else
+        printf("  integrator %s, dt = %g s, model %s; tau = %.4g us, energies %g tau after t0 "
+               "(paper protocol)\n\n",
+               a->integrator->name, a->dt, grn_scene_model_name(a->model), first->r.tau * 1e6,
+               a->settle);
 }
 
 static double eta_of(double tm, double tp) { return (tm - tp) / (tm + tp); }
 
-static char settled_mark(const row *w) { return row_unsettled(w) ? '*' : ' '; }
+/* Whether a row's energy error exceeds the accuracy the table claims. */
+static int energy_flagged(const row *w) { return w->r.energy_error > CLAIMED_ACCURACY; }
+
+/* After gamma_T: '!' for an energy error above the claimed accuracy, '*'
+ * for a row that has not settled. */
+static char settled_mark(const row *w)
+{
+    return energy_flagged(w) ? '!' : row_unsettled(w) ? '*' : ' ';
+}
 
 static void print_pair_table(const row *rows, size_t n)
 {
@@ -1128,6 +1231,32 @@ static void print_summary(const row *rows, size_t n)
     if (clean > CLEAN_WARN)
         printf("  warning: energy reached a far end or the striker's tail (up to %.1e of E^I); "
                "use a longer chain (--n)\n", clean);
+}
+
+/* Rows whose numbers do not hold what the table claims: an energy error
+ * above CLAIMED_ACCURACY, or a converged row that did not settle. Named on
+ * stderr; EXIT_FLAGGED if there is one. */
+static int report_flags(const args *a, const row *rows, size_t n)
+{
+    size_t flagged = 0;
+    for (size_t k = 0; k < n; k++) {
+        const row *w = &rows[k];
+        const int energy = energy_flagged(w), open = w->converged && !w->settled;
+        if (!energy && !open)
+            continue;
+        flagged++;
+        char reasons[128];
+        if (energy)
+            fprintf(stderr, PROG ": alpha %g, %s: the energy error %.1e exceeds the table's "
+                            "accuracy %g (a shorter --dt)\n", w->alpha,
+                    grn_yjunction_scene_name(w->scene), w->r.energy_error, CLAIMED_ACCURACY);
+        if (open)
+            fprintf(stderr, PROG ": alpha %g, %s: not settled after %.0f tau (%s)\n", w->alpha,
+                    grn_yjunction_scene_name(w->scene), w->t_end_tau,
+                    reason_list(w, reasons, sizeof reasons));
+    }
+    (void)a;
+    return flagged ? EXIT_FLAGGED : 0;
 }
 
 /* ---- main ------------------------------------------------------------------------------ */
@@ -1256,7 +1385,7 @@ int main(int argc, char **argv)
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
               GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
-              GRN_TRANSMISSION_CAP_TAU, 0};
+              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;
@@ -1290,6 +1419,8 @@ int main(int argc, char **argv)
         print_legend(pairs, (a.directions & DIR_SINGLE) != 0);
         print_summary(mine, n_rows);
     }
+    if (status == 0)
+        status = report_flags(&a, mine, n_rows);
     free(rows);
     return status;
 }

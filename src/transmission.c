@@ -331,8 +331,9 @@ static double incident_energy(const run *x, size_t from, size_t to_or_zero)
     return s;
 }
 
-/* Closing open junction contacts: sum of 1/2 mu w^2 (w = dz/dt > 0 of an
- * exact overlap z <= 0), and whether any contact is closed (z > 0). */
+/* Closing junction contacts, open or closed: sum of 1/2 mu w^2 (w = dz/dt
+ * > 0 of the exact overlap z: energy still going into the junction), and
+ * whether any contact is closed (z > 0). */
 static int junction_contacts(const run *x, double *approaching, int *any_closed)
 {
     *approaching = 0.0;
@@ -356,7 +357,7 @@ static int junction_contacts(const run *x, double *approaching, int *any_closed)
         const double w = -(r[0] * (vj[0] - vi[0]) + r[1] * (vj[1] - vi[1])) / dist;
         if (ed->rsum - dist > 0.0)
             *any_closed = 1;
-        else if (w > 0.0)
+        if (w > 0.0)
             *approaching += 0.5 * ed->mu * w * w;
     }
     return GRN_OK;

@@ -140,7 +140,9 @@ typedef struct grn_transmission_result {
     unsigned reasons;    /**< grn_transmission_reason bits; 0 when settled */
     /** Largest change of any share over the last window, over E^I. */
     double drift;
-    /** Energy of closing open junction contacts, 1/2 mu w^2, over E^I (w the closing speed). */
+    /** Energy on its way into the junction, over E^I: 1/2 mu w^2 of its closing contacts
+     * (w the closing speed) and of closing gaps between chain grains 2..lead_grains that
+     * move toward it. */
     double approaching_fraction;
     /** Energy of the last grain of the chains that are not incident, over E^I. */
     double far_end_fraction;
