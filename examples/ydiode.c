@@ -51,7 +51,8 @@
 #define FAST_TARGET 2e-6     /* --fast: the advised step's error of gamma_T (a margin of 5) */
 #define EXIT_FLAGGED 3       /* the table is printed, but a row is flagged */
 #define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
-#define CONVERGED_N_MAX 12800 /* converged: longest chain the doubling goes to */
+#define CONVERGED_N_MAX 25600 /* converged: longest chain the growth goes to */
+#define GROWTH 4             /* converged: how much longer a spoiled run's chains get */
 
 enum { DIR_PLUS = 1, DIR_MINUS = 2, DIR_SINGLE = 4 };
 
@@ -373,7 +374,7 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
     }
     if (strcmp(opt, "--n-out") == 0) {
         rc = parse_count(opt, val, 2, CONVERGED_N_MAX,
-                         "output chain grains must be a whole number from 2 to 12800", &x);
+                         "output chain grains must be a whole number from 2 to 25600", &x);
         if (rc == 0)
             a->n_out = (size_t)x;
         return rc;
@@ -1001,7 +1002,9 @@ static int converged_once(const args *a, row *w, size_t n_in, size_t n_out)
 }
 
 /* Converged: measure, and where a far end or the striker's tail spoiled the
- * run before it settled, double the chains concerned and measure again. */
+ * run before it settled, make the chains concerned GROWTH times longer and
+ * measure again (a wave needs about a tau per grain, so the next run may
+ * go GROWTH times further). */
 static int converged_row(const args *a, row *w)
 {
     size_t n_in = a->n, n_out = a->n_out;
@@ -1014,11 +1017,11 @@ static int converged_row(const args *a, row *w)
             return status;
         const int far = (w->reasons & GRN_TRANSMISSION_FAR_END) != 0;
         const int tail = (w->reasons & GRN_TRANSMISSION_TAIL) != 0;
-        if ((!far && !tail) || (far && 2 * n_out > CONVERGED_N_MAX) ||
-            (tail && 2 * n_in > CONVERGED_N_MAX))
+        if ((!far && !tail) || (far && GROWTH * n_out > CONVERGED_N_MAX) ||
+            (tail && GROWTH * n_in > CONVERGED_N_MAX))
             return 0;
-        n_out = far ? 2 * n_out : n_out;
-        n_in = tail ? 2 * n_in : n_in;
+        n_out = far ? GROWTH * n_out : n_out;
+        n_in = tail ? GROWTH * n_in : n_in;
     }
 }
 
@@ -1090,7 +1093,7 @@ static void print_header(const args *a, const row *first)
     if (a->protocol == PROTOCOL_CONVERGED)
         printf("  converged protocol: energies once the partition is steady to %g of E^I over %g "
                "tau\n  (at most %g tau after t0); incident chains of %zu grains, output chains "
-               "of %zu, doubled\n  where a far end or the striker's tail is reached; d = 5.0 mm, "
+               "of %zu, made 4 times\n  longer where a far end or the striker's tail is reached; d = 5.0 mm, "
                "m = 0.517 g,\n  k = %.4g N/m^1.5, v_imp = %g m/s\n",
                GRN_TRANSMISSION_TOLERANCE, GRN_TRANSMISSION_WINDOW_TAU, a->cap, a->n, a->n_out,
                a->k, a->vimp);

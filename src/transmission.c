@@ -163,12 +163,14 @@ typedef struct run {
     size_t n_edges;
     size_t n_shares;           /* ports, then reflection, junction, dissipated */
     double *hist;              /* ring of n_hist share vectors */
+    double *inflow;            /* ring of n_hist (approaching, held junction energy) pairs */
     size_t n_hist, n_taken;
     double e_inc, e_rest, e_tail0, d0;
     double energy_error;
     int arrived;
     int tail_seen; /* the striker's tail came in past grain lead_grains */
     unsigned long long steps0; /* the integrator's steps after the reset */
+    grn_ledger led;            /* of the last full check */
 } run;
 
 static void run_free(run *x)
@@ -177,6 +179,7 @@ static void run_free(run *x)
     free(x->far);
     free(x->edges);
     free(x->hist);
+    free(x->inflow);
 }
 
 static int is_incident(const run *x, size_t chain)
@@ -264,7 +267,8 @@ static int setup(run *x)
     x->n_hist = (size_t)window_checks + 1;
     x->e = malloc(x->n_grains * sizeof *x->e);
     x->hist = malloc(x->n_hist * x->n_shares * sizeof *x->hist);
-    if (!x->e || !x->hist)
+    x->inflow = malloc(2 * x->n_hist * sizeof *x->inflow);
+    if (!x->e || !x->hist || !x->inflow)
         return GRN_ENOMEM;
     int rc = setup_far_ends(x);
     return rc == GRN_OK ? setup_edges(x) : rc;
@@ -429,28 +433,29 @@ typedef struct check {
     int junction_closed;
 } check;
 
-/* Grain energies, and the ledger: its dissipation and its closure, the
- * energy error grn_probe_energy_error() reports. */
-static int take_snapshot(run *x, grn_ledger *led)
+/* Grain energies and, when `full`, the ledger: its dissipation and its
+ * closure, the energy error grn_probe_energy_error() reports (both cost a
+ * pass over the network, so checks between full ones keep the last D). */
+static int take_snapshot(run *x, int full)
 {
     int rc = grn_probe_grain_energies(x->sim, x->e);
-    if (rc == GRN_OK)
-        rc = grn_sim_ledger(x->sim, led);
-    if (rc == GRN_OK && fabs(led->closure) > x->energy_error)
-        x->energy_error = fabs(led->closure);
+    if (rc == GRN_OK && full)
+        rc = grn_sim_ledger(x->sim, &x->led);
+    if (rc == GRN_OK && full && fabs(x->led.closure) > x->energy_error)
+        x->energy_error = fabs(x->led.closure);
     return rc;
 }
 
-static int measure_check(run *x, check *c)
+static int measure_check(run *x, check *c, int full)
 {
-    grn_ledger led;
-    int rc = take_snapshot(x, &led);
+    int rc = take_snapshot(x, full);
     if (rc == GRN_OK)
         rc = junction_contacts(x, &c->approaching, &c->junction_closed);
     if (rc != GRN_OK)
         return rc;
     const grn_transmission_options *o = x->o;
     double *s = c->shares = x->hist + (x->n_taken % x->n_hist) * x->n_shares;
+    double *flow = x->inflow + 2 * (x->n_taken % x->n_hist);
     x->n_taken++;
     double into = 0.0;
     for (size_t k = 0; k < o->n_ports; k++)
@@ -458,7 +463,7 @@ static int measure_check(run *x, check *c)
     s[o->n_ports] = (incident_energy(x, 1, 0) - x->e_rest) / x->e_inc;
     c->junction = s[o->n_ports + 1] =
         o->junction_region == GRN_NONE ? 0.0 : region_energy(x, o->junction_region) / x->e_inc;
-    s[o->n_ports + 2] = (led.dissipated - x->d0) / x->e_inc;
+    s[o->n_ports + 2] = (x->led.dissipated - x->d0) / x->e_inc;
     double far = 0.0;
     for (size_t k = 0; k < x->n_far; k++)
         far += x->e[x->far[k]];
@@ -472,6 +477,8 @@ static int measure_check(run *x, check *c)
     if (rc != GRN_OK)
         return rc;
     c->approaching = (c->approaching + inbound) / x->e_inc;
+    flow[0] = c->approaching;
+    flow[1] = c->junction_closed ? c->junction : 0.0;
     /* the wave has reached the junction or a port: before that the partition
      * is steady without meaning anything */
     if (into + c->junction > o->tolerance)
@@ -500,16 +507,28 @@ static double window_drift(const run *x)
     return drift;
 }
 
-/* Reason bits that keep the run from being settled now. */
+/* Largest value of entry k of the inflow ring over the checks taken. */
+static double window_max(const run *x, size_t k)
+{
+    const size_t n = x->n_taken < x->n_hist ? x->n_taken : x->n_hist;
+    double m = 0.0;
+    for (size_t h = 0; h < n; h++)
+        m = x->inflow[2 * h + k] > m ? x->inflow[2 * h + k] : m;
+    return m;
+}
+
+/* Reason bits that keep the run from being settled now: the partition moved
+ * over the window, or at some check of the window energy was on its way
+ * into the junction or held there in a closed contact. */
 static unsigned open_reasons(const run *x, const check *c, double drift)
 {
     const double tol = x->o->tolerance;
     unsigned r = 0;
     if (!(drift <= tol) || !x->arrived)
         r |= GRN_TRANSMISSION_DRIFTING;
-    if (c->approaching > tol)
+    if (window_max(x, 0) > tol)
         r |= GRN_TRANSMISSION_APPROACHING;
-    if (c->junction > tol && c->junction_closed)
+    if (window_max(x, 1) > tol)
         r |= GRN_TRANSMISSION_JUNCTION_HELD;
     if (c->far_end > tol)
         r |= GRN_TRANSMISSION_FAR_END;
@@ -547,15 +566,14 @@ static int start(run *x, double *t0)
     const double limit = PEAK_TAU_PER_GRAIN * (double)(x->inc_n[0] + 1) * x->tau;
     rc = grn_sim_advance_to_peak(x->sim, x->inc_first[0] + x->o->timing_grain - 1, limit, t0,
                                  NULL);
-    grn_ledger led;
     if (rc == GRN_OK)
-        rc = take_snapshot(x, &led);
+        rc = take_snapshot(x, 1);
     if (rc != GRN_OK)
         return rc;
     x->e_inc = incident_energy(x, 1, x->o->lead_grains);
     x->e_tail0 = incident_energy(x, x->o->lead_grains + 1, 0);
     x->e_rest = sum_grains(x, 0, x->n_grains) - x->e_inc;
-    x->d0 = led.dissipated;
+    x->d0 = x->led.dissipated;
     if (!(x->e_inc > 0.0))
         return grn_sim_set_error(x->sim, GRN_EUNSTABLE, "no incident energy at t0");
     return GRN_OK;
@@ -627,14 +645,24 @@ static int settle(run *x, double t0, grn_transmission_result *r)
         const int last = t + chunk >= t_stop;
         int rc = advance(x, last ? t_stop : t + chunk, adaptive, last);
         check c;
+        int full = last || x->n_taken % x->n_hist == 0;
         if (rc == GRN_OK)
-            rc = measure_check(x, &c);
+            rc = measure_check(x, &c, full);
         if (rc != GRN_OK)
             return rc;
         grn_sim_time(x->sim, &t);
-        const double drift = window_drift(x);
-        const unsigned reasons = open_reasons(x, &c, drift);
-        const int done = o->fixed_tau > 0.0 ? last : last || !reasons || (reasons & spoilers);
+        double drift = window_drift(x);
+        unsigned reasons = open_reasons(x, &c, drift);
+        int done = o->fixed_tau > 0.0 ? last : last || !reasons || (reasons & spoilers);
+        if (done && !full) { /* the same state again, with the ledger */
+            x->n_taken--;
+            rc = measure_check(x, &c, 1);
+            if (rc != GRN_OK)
+                return rc;
+            drift = window_drift(x);
+            reasons = open_reasons(x, &c, drift);
+            done = !reasons || (reasons & spoilers);
+        }
         if (done) {
             fill_result(x, &c, t0, drift, reasons, r);
             return GRN_OK;

@@ -186,6 +186,41 @@ static int y_scenario(void)
     return rc;
 }
 
+/* The transmission measurement on a short Y at a coarse step (its
+ * energies, history and junction contacts are allocated per run). */
+static int transmission_scenario(void)
+{
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = 60.0;
+    yo.n_main = yo.n_branch = 42;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.dt = 2e-8;
+    grn_transmission_options o = GRN_TRANSMISSION_OPTIONS_INIT;
+    grn_transmission_result r = GRN_TRANSMISSION_RESULT_INIT;
+    int rc = grn_yjunction_build(&net, &yo, &y);
+    EXPECT_NULL_ON_FAILURE(rc, net);
+    if (rc == GRN_OK) {
+        rc = grn_sim_create(&sim, net, &so);
+        EXPECT_NULL_ON_FAILURE(rc, sim);
+    }
+    o.n_incident = 1;
+    o.incident[0] = y.chain[GRN_YJUNCTION_MC];
+    o.n_ports = 2;
+    o.port[0] = y.region[GRN_YJUNCTION_TBC];
+    o.port[1] = y.region[GRN_YJUNCTION_BBC];
+    o.junction_region = y.junction_region;
+    o.window_tau = 2.0;
+    o.fixed_tau = 12.0;
+    if (rc == GRN_OK)
+        rc = grn_transmission_measure(sim, net, &o, &r);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return rc;
+}
+
 /* A device: a chain of a material against a driven wall with damped
  * contacts, a load, the ledger and the wall's force. */
 static int device_scenario(void)
@@ -357,6 +392,7 @@ static void test_y_allocations_fail_cleanly(void **state)
 {
     (void)state;
     walk(y_scenario, "y");
+    walk(transmission_scenario, "transmission");
 }
 
 static void test_device_allocations_fail_cleanly(void **state)

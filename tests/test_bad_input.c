@@ -49,6 +49,7 @@
 #include "granular/status.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
+#include "granular/transmission.h"
 #include "granular/version.h"
 #include "granular/yjunction.h"
 
@@ -100,6 +101,7 @@ typedef struct outputs {
     grn_quasiparticle_result qres;
     grn_yjunction_layout layout;
     grn_scene_result result;
+    grn_transmission_result tresult;
     grn_stepsize_model ssmodel;
     grn_ledger ledger;
     int status[2];
@@ -338,6 +340,7 @@ static void fill_outputs(outputs *o)
     memset(o, 0xA5, sizeof *o);
     o->layout.struct_size = sizeof o->layout;
     o->result.struct_size = sizeof o->result;
+    o->tresult.struct_size = sizeof o->tresult;
     o->ssmodel.struct_size = sizeof o->ssmodel;
 }
 
@@ -2165,6 +2168,123 @@ static int valid_scene(fixture *fx)
 MODULE_TEST(SCENE, valid_scene)
 
 /* ------------------------------------------------------------------------ */
+/* transmission.h                                                           */
+
+/* The fixture's Y, "-": the MC incident, TBC and BBC the ports, grain 0 the
+ * junction; a short fixed window at the fixture's coarse step. */
+static grn_transmission_options y_transmission(const fixture *fx)
+{
+    grn_transmission_options o = GRN_TRANSMISSION_OPTIONS_INIT;
+    o.n_incident = 1;
+    o.incident[0] = fx->ylayout.chain[GRN_YJUNCTION_MC];
+    o.n_ports = 2;
+    o.port[0] = fx->ylayout.region[GRN_YJUNCTION_TBC];
+    o.port[1] = fx->ylayout.region[GRN_YJUNCTION_BBC];
+    o.junction_region = fx->ylayout.junction_region;
+    o.window_tau = 2.0;
+    o.cap_tau = 12.0;
+    o.fixed_tau = 12.0;
+    return o;
+}
+
+static int transmission_with(fixture *fx, grn_transmission_options o)
+{
+    return grn_transmission_measure(fx->ysim, fx->ynet, &o, &fx->out.tresult);
+}
+
+static int unused_launch(void *ctx, grn_sim *sim)
+{
+    (void)ctx;
+    (void)sim;
+    return GRN_OK;
+}
+
+/* A measurement on the fixture's Y must succeed, its shares adding up to 1
+ * within the energy error (E0 / E^I < 1.1 for the 42-grain chain). */
+static int valid_transmission(fixture *fx)
+{
+    grn_transmission_result r = GRN_TRANSMISSION_RESULT_INIT;
+    const grn_transmission_options o = y_transmission(fx);
+    const int rc = grn_transmission_measure(fx->ysim, fx->ynet, &o, &r);
+    if (rc != GRN_OK)
+        return rc;
+    const double sum = r.gamma_t + r.gamma_r + r.gamma_j;
+    return expect(r.e_incident > 0.0 && fabs(sum - 1.0) <= 2.2 * r.energy_error + 1e-12);
+}
+
+#define TR_WITH(stmt) grn_transmission_options o = y_transmission(fx); stmt;
+#define TRANSMISSION_CASES(X, M)                                               \
+    X(M, tr_sim_null, "grn_transmission_measure: sim NULL", GRN_EINVAL, ERR_NONE, \
+      TR_WITH() return grn_transmission_measure(NULL, fx->ynet, &o, &fx->out.tresult);) \
+    X(M, tr_net_null, "grn_transmission_measure: net NULL", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, NULL, &o, &fx->out.tresult);) \
+    X(M, tr_opts_null, "grn_transmission_measure: opts NULL", GRN_EINVAL, ERR_YSIM, \
+      return grn_transmission_measure(fx->ysim, fx->ynet, NULL, &fx->out.tresult);) \
+    X(M, tr_out_null, "grn_transmission_measure: out NULL", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, fx->ynet, &o, NULL);) \
+    X(M, tr_opts_size, "grn_transmission_measure: opts struct_size 0", GRN_EVERSION, ERR_YSIM, \
+      TR_WITH(o.struct_size = 0) return transmission_with(fx, o);) \
+    X(M, tr_out_size, "grn_transmission_measure: out struct_size 0", GRN_EVERSION, ERR_YSIM, \
+      fx->out.tresult.struct_size = 0; TR_WITH() const int rc = transmission_with(fx, o); \
+      fx->out.tresult.struct_size = sizeof fx->out.tresult; return rc;) \
+    X(M, tr_no_incident, "grn_transmission_measure: n_incident 0", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = 0) return transmission_with(fx, o);) \
+    X(M, tr_many_incident, "grn_transmission_measure: n_incident 17", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = GRN_TRANSMISSION_MAX_INCIDENT + 1) return transmission_with(fx, o);) \
+    X(M, tr_no_ports, "grn_transmission_measure: n_ports 0", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_ports = 0) return transmission_with(fx, o);) \
+    X(M, tr_many_ports, "grn_transmission_measure: n_ports 17", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_ports = GRN_TRANSMISSION_MAX_PORTS + 1) return transmission_with(fx, o);) \
+    X(M, tr_incident_twice, "grn_transmission_measure: an incident chain twice", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = 2; o.incident[1] = o.incident[0]) return transmission_with(fx, o);) \
+    X(M, tr_port_twice, "grn_transmission_measure: a port twice", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.port[1] = o.port[0]) return transmission_with(fx, o);) \
+    X(M, tr_launch_kind, "grn_transmission_measure: launch kind 2", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.launch = (grn_transmission_launch_kind)2) return transmission_with(fx, o);) \
+    X(M, tr_launch_fn_null, "grn_transmission_measure: callback launch without launch_fn", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.launch = GRN_TRANSMISSION_LAUNCH_CALLBACK) return transmission_with(fx, o);) \
+    X(M, tr_vimp_nan, "grn_transmission_measure: vimp NaN", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.vimp = NAN; o.launch = GRN_TRANSMISSION_LAUNCH_CALLBACK; o.launch_fn = unused_launch) \
+      return transmission_with(fx, o);) \
+    X(M, tr_vimp_zero, "grn_transmission_measure: vimp 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.vimp = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_tol_zero, "grn_transmission_measure: tolerance 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tolerance = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_tol_inf, "grn_transmission_measure: tolerance +inf", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tolerance = INFINITY) return transmission_with(fx, o);) \
+    X(M, tr_window_nan, "grn_transmission_measure: window_tau NaN", GRN_EINVAL, ERR_YSIM, TR_WITH(o.window_tau = NAN) return transmission_with(fx, o);) \
+    X(M, tr_cap_at_window, "grn_transmission_measure: cap_tau = window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.cap_tau = o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_check_zero, "grn_transmission_measure: check_tau 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.check_tau = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_check_above_window, "grn_transmission_measure: check_tau above window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.check_tau = 2.0 * o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_fixed_neg, "grn_transmission_measure: fixed_tau -1", GRN_EINVAL, ERR_YSIM, TR_WITH(o.fixed_tau = -1.0) return transmission_with(fx, o);) \
+    X(M, tr_fixed_at_window, "grn_transmission_measure: fixed_tau = window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.fixed_tau = o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_fixed_inf, "grn_transmission_measure: fixed_tau +inf", GRN_EINVAL, ERR_YSIM, TR_WITH(o.fixed_tau = INFINITY) return transmission_with(fx, o);) \
+    X(M, tr_tau_neg, "grn_transmission_measure: tau -1", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tau = -1.0) return transmission_with(fx, o);) \
+    X(M, tr_tau_nan, "grn_transmission_measure: tau NaN", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tau = NAN) return transmission_with(fx, o);) \
+    X(M, tr_chain_range, "grn_transmission_measure: incident chain 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.incident[0] = 99) return transmission_with(fx, o);) \
+    X(M, tr_port_range, "grn_transmission_measure: port region 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.port[0] = 99) return transmission_with(fx, o);) \
+    X(M, tr_junction_range, "grn_transmission_measure: junction region 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.junction_region = 99) return transmission_with(fx, o);) \
+    X(M, tr_timing_zero, "grn_transmission_measure: timing_grain 0", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.timing_grain = 0) return transmission_with(fx, o);) \
+    X(M, tr_timing_at_lead, "grn_transmission_measure: timing_grain = lead_grains", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.timing_grain = o.lead_grains) return transmission_with(fx, o);) \
+    X(M, tr_lead_beyond, "grn_transmission_measure: lead_grains beyond the chain", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.lead_grains = Y_N + 1) return transmission_with(fx, o);) \
+    X(M, tr_other_network, "grn_transmission_measure: the 6-grain chain's network", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, fx->net, &o, &fx->out.tresult);) \
+    X(M, tr_reason_zero, "grn_transmission_reason_name: 0 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(0) == NULL);) \
+    X(M, tr_reason_two_bits, "grn_transmission_reason_name: 3 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(3) == NULL);) \
+    X(M, tr_reason_beyond, "grn_transmission_reason_name: 64 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(64) == NULL);)
+
+MODULE_TEST(TRANSMISSION, valid_transmission)
+
+/* ------------------------------------------------------------------------ */
 /* sweep.h                                                                  */
 
 static int sweep_one(fixture *fx, const grn_yjunction_options *y, const grn_scene_options *scene,
@@ -2637,7 +2757,7 @@ int main(void)
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
-        cmocka_unit_test(test_RESTITUTION),
+        cmocka_unit_test(test_RESTITUTION), cmocka_unit_test(test_TRANSMISSION),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
