@@ -77,6 +77,7 @@ typedef struct args {
     double cap;    /* converged: longest run after t0, tau */
     int fast;      /* --fast: method and step from the library's advice */
     int dt_given, integrator_given; /* --dt, --integrator on the command line */
+    int settle_given, converged_given; /* --settle; --cap or --n-out */
 } args;
 
 enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
@@ -329,8 +330,10 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
                           : parse_positive(opt, val, "the time step must be a number of seconds "
                                                      "> 0, or auto", &a->dt);
     }
-    if (strcmp(opt, "--settle") == 0)
+    if (strcmp(opt, "--settle") == 0) {
+        a->settle_given = 1;
         return parse_settle(val, a);
+    }
     if (strcmp(opt, "--vimp") == 0)
         return parse_positive(opt, val, "the impact speed must be a number of m/s > 0", &a->vimp);
     if (strcmp(opt, "--k") == 0)
@@ -372,6 +375,8 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         }
         return cli_bad_value(PROG, opt, val, "the protocol must be converged or paper");
     }
+    if (strcmp(opt, "--n-out") == 0 || strcmp(opt, "--cap") == 0)
+        a->converged_given = 1;
     if (strcmp(opt, "--n-out") == 0) {
         rc = parse_count(opt, val, 2, CONVERGED_N_MAX,
                          "output chain grains must be a whole number from 2 to 25600", &x);
@@ -539,6 +544,18 @@ static int parse_args(int argc, char **argv, args *a)
         if (rc != 0)
             return rc;
     }
+    if (a->settle_given && a->protocol != PROTOCOL_PAPER)
+        return cli_bad_value(PROG, "--settle", "",
+                             "the fixed window belongs to the paper's protocol: give --protocol "
+                             "paper (the converged protocol settles on its own, --cap bounds it)");
+    if (a->protocol == PROTOCOL_CONVERGED && (a->trace || a->junction_trace || a->threads > 1))
+        return cli_bad_value(PROG, a->trace ? "--trace" : a->junction_trace ? "--junction-trace"
+                                                                              : "--threads",
+                             "", "traces and threads belong to the paper's protocol: give "
+                                 "--protocol paper");
+    if (a->converged_given && a->protocol == PROTOCOL_PAPER)
+        return cli_bad_value(PROG, "--protocol", "paper",
+                             "--cap and --n-out belong to the converged protocol");
     if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
         return cli_bad_value(PROG, "--fast", "",
                              "--fast chooses the method and the step of the converged protocol: "
@@ -1165,7 +1182,8 @@ static void print_legend(int pairs, int any_na)
     printf("\n  alpha: branch angle to the main chain's axis, degrees. gT, gR, gJ: fractions of the\n"
            "  incident energy E^I transmitted into the output chains, reflected into the struck\n"
            "  chains and left in the junction grain (th: the quasi-particle theory's value;\n"
-           "  * after gT: not settled, below).");
+           "  * after gT: not settled, below; ! after gT: the energy error exceeds the table's\n"
+           "  accuracy of 1e-5).");
     if (pairs)
         printf(" gT-/gT+ and eta = (gT- - gT+) / (gT- + gT+): the\n"
                "  rectification, simulated and in theory.");
@@ -1207,7 +1225,7 @@ static void print_dissipation(const row *rows, size_t n)
 static void print_summary(const row *rows, size_t n)
 {
     double err = 0.0, disp = 0.0, lin = 0.0, drift = 0.0, clean = 0.0, cpu = 0.0;
-    size_t n_unsettled = 0, planar = 0;
+    size_t n_unsettled = 0, planar = 0, n_flagged = 0;
     double approaching = 0.0;
     for (size_t k = 0; k < n; k++) {
         const grn_scene_result *r = &rows[k].r;
@@ -1217,6 +1235,7 @@ static void print_summary(const row *rows, size_t n)
         drift = fmax(drift, fabs(r->gamma_t_drift));
         clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
         n_unsettled += row_unsettled(&rows[k]);
+        n_flagged += energy_flagged(&rows[k]);
         approaching = fmax(approaching, r->approaching_fraction);
         planar += r->model == GRN_MODEL_PLANAR;
         cpu += r->cpu_s;
@@ -1227,10 +1246,15 @@ static void print_summary(const row *rows, size_t n)
     if (planar < n)
         printf(", axial linearisation error %.1e (axial runs)", lin);
     printf("\n");
-    if (n_unsettled)
+    if (n_unsettled && rows[0].converged)
+        printf("  * not settled (%zu runs): the reasons are on stderr\n", n_unsettled);
+    else if (n_unsettled)
         printf("  * not settled (%zu runs): gamma_T still moved by up to %.1e over the last %g "
                "tau, or up to %.1e of E^I was still flying into the junction\n", n_unsettled,
                drift, GRN_SCENE_DRIFT_TAU, approaching);
+    if (n_flagged)
+        printf("  ! energy error above the table's accuracy %g (%zu runs): a shorter --dt\n",
+               CLAIMED_ACCURACY, n_flagged);
     if (clean > CLEAN_WARN)
         printf("  warning: energy reached a far end or the striker's tail (up to %.1e of E^I); "
                "use a longer chain (--n)\n", clean);
@@ -1388,7 +1412,7 @@ int main(int argc, char **argv)
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
               GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
-              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0};
+              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;

@@ -164,8 +164,27 @@ refused ydiode --threads 0
 says "--threads '0'" "from 1 to 256"
 refused ydiode --shard 3/2
 says "--shard '3/2'" "1 <= K <= N"
-refused ydiode --settle 5
+refused ydiode --protocol paper --settle 5
 says "--settle '5'" "above the 10 tau of the drift window"
+refused ydiode --settle 80
+says "--settle" "--protocol paper"
+refused ydiode --protocol classic
+says "--protocol 'classic'" "converged or paper"
+refused ydiode --protocol paper --cap 100
+says "--cap and --n-out belong to the converged protocol"
+refused ydiode --cap 5
+says "--cap '5'" "above the 10 tau"
+refused ydiode --n-out 1
+says "--n-out '1'" "from 2 to 25600"
+refused ydiode --fast --dt 1e-9
+says "--fast" "without --dt, --integrator and --protocol paper"
+refused ydiode --trace t.txt
+says "--protocol paper"
+
+# an energy error above the table's accuracy: the table, a '!', exit 3
+run 3 ydiode --protocol paper --alpha 60 --direction minus --dt 5e-7
+grep -qF "energy error above the table's accuracy" "$out" || die "ydiode --dt 5e-7: no '!' note"
+grep -qF "exceeds the table's accuracy" "$err" || die "ydiode --dt 5e-7: no message on stderr"
 refused ydiode --trace ''
 says "--trace ''" "file name"
 refused ydiode --dt auto --integrator dopri5
@@ -176,19 +195,22 @@ says "--dt 'auto'" "no step-size advice for dopri5"
 # run, and for the first failed point of a sweep (the others in a line each)
 details=("GRN_EUNSTABLE" "unstable at step" "is not finite" "grains are numbered 0 (the junction grain)"
          "51-100 (TBC 1-50)" "verlet is stable up to" "the library advises dt =" "(--dt auto)")
-failed ydiode --alpha 60 --direction plus --dt 3e-6
+failed ydiode --protocol paper --alpha 60 --direction plus --dt 3e-6
 says "alpha 60, plus: the measurement failed" "${details[@]}"
-failed ydiode --sweep 55:60:5 --direction plus --dt 3e-6
+failed ydiode --protocol paper --sweep 55:60:5 --direction plus --dt 3e-6
 says "alpha 55, plus: the measurement failed" "${details[@]}" "alpha 60, plus: the measurement failed"
-failed ydiode --alpha 60 --direction plus --trace "$work/no-such-dir/trace.txt"
+failed ydiode --alpha 60 --direction plus --dt 3e-6
+says "alpha 60, plus: the measurement failed" "GRN_EUNSTABLE" "101-150 (TBC 1-50)"
+failed ydiode --protocol paper --alpha 60 --direction plus --trace "$work/no-such-dir/trace.txt"
 says "--trace: cannot write $work/no-such-dir/trace.txt"
 
 # the header states the window asked for, the CSV its documented columns
-run 0 ydiode --alpha 60 --direction plus --settle 80
+run 0 ydiode --protocol paper --alpha 60 --direction plus --settle 80
 grep -q "energies 80 tau after t0" "$out" || die "ydiode --settle 80: the header does not say 80 tau"
 run 0 ydiode --alpha 60 --direction plus --csv
 header=alpha_deg,direction,model,integrator,dt_s,gamma_T,gamma_R,gamma_J,gamma_T_theory
 header=$header,leading_fraction,energy_error,junction_disp_over_d,steps,cpu_s
+header=$header,protocol,settled,reasons,t_end_tau,n_incident,n_output
 [ "$(head -n 1 "$out")" = "$header" ] || die "ydiode --csv header: $(head -n 1 "$out")"
 [ "$(wc -l <"$out")" -eq 2 ] || die "ydiode --csv: not one row for one run"
 
