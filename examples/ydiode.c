@@ -1233,7 +1233,8 @@ static void print_summary(const row *rows, size_t n)
         disp = fmax(disp, r->junction_disp_over_d);
         lin = fmax(lin, r->model == GRN_MODEL_AXIAL ? r->linearisation_error : 0.0);
         drift = fmax(drift, fabs(r->gamma_t_drift));
-        clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
+        if (!rows[k].converged) /* a converged row's verdict covers both */
+            clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
         n_unsettled += row_unsettled(&rows[k]);
         n_flagged += energy_flagged(&rows[k]);
         approaching = fmax(approaching, r->approaching_fraction);
