@@ -45,17 +45,18 @@ else
 fi
 mkdir -p docs/figures
 
-# Figs 2-4: velocity traces; Fig 5: junction traces at 30 degrees.
+# The paper's study in its protocol (N = 50, the fixed window): Figs 2-4:
+# velocity traces; Fig 5: junction traces at 30 degrees.
 for alpha in 30 60 45; do
     for dir in plus minus; do
-        "$ydiode" --alpha "$alpha" --direction "$dir" \
+        "$ydiode" --protocol paper --alpha "$alpha" --direction "$dir" \
             --trace "$data/trace_${alpha}_$dir.dat" \
             --junction-trace "$data/junction_${alpha}_$dir.dat" >"$data/table_${alpha}_$dir.txt"
     done
 done
 # Fig 6: the paper's sweep, as CSV and as the table (which marks unsettled runs).
-"$ydiode" --csv >"$data/gamma.csv"
-"$ydiode" >"$data/gamma_table.txt"
+"$ydiode" --protocol paper --csv >"$data/gamma.csv"
+"$ydiode" --protocol paper >"$data/gamma_table.txt"
 
 fig=2
 for alpha in 30 60 45; do
@@ -80,7 +81,7 @@ for e in 1 0.99 0.95 0.9; do
     law="--law tsuji --e $e"
     [ "$e" = 1 ] && law=
     # shellcheck disable=SC2086
-    "$ydiode" $law --sweep 45:75:15 --csv |
+    "$ydiode" --protocol paper $law --sweep 45:75:15 --csv |
         awk -F, -v e="$e" 'NR > 1 { g[$1 "," $2] = $6; d[$1 "," $2] = 1 - $6 - $7 - $8; a[$1] = 1 }
             END { for (x in a) print e, x, g[x ",plus"], g[x ",minus"], d[x ",plus"], d[x ",minus"] }' |
         sort -n -k2 >>"$data/damping_y.dat"
