@@ -11,8 +11,7 @@
 #include "granular/probe.h"
 #include "granular/scene.h"
 #include "granular/stepsize.h"
-#include "sim_internal.h"
-#include "yjunction_internal.h"
+#include "internal.h"
 
 /* Samples of the linearisation error per time unit tau. The junction grain
  * moves on the time scale of tau, so 20 samples resolve its largest
@@ -24,6 +23,35 @@
 #define PEAK_TAU_PER_GRAIN 10.0
 
 static const char *const model_names[] = {"auto", "axial", "planar"};
+
+/* pi, as the Y builder turns the branch angle into the chains' axes */
+static const double scene_pi = 3.14159265358979323846;
+
+/* The unit axes of the MC (-x), TBC and BBC of a Y of branch angle
+ * alpha_deg, computed as grn_yjunction_add() lays them. */
+static void y_axes(double alpha_deg, double axes[GRN_YJUNCTION_CHAINS][2])
+{
+    const double a = alpha_deg * (scene_pi / 180.0);
+    axes[GRN_YJUNCTION_MC][0] = -1.0;
+    axes[GRN_YJUNCTION_MC][1] = 0.0;
+    axes[GRN_YJUNCTION_TBC][0] = cos(a);
+    axes[GRN_YJUNCTION_TBC][1] = sin(a);
+    axes[GRN_YJUNCTION_BBC][0] = cos(a);
+    axes[GRN_YJUNCTION_BBC][1] = -sin(a);
+}
+
+/* Whether a layout holds what grn_yjunction_add() fills in: its size,
+ * positive diameter and masses, chains of at least one grain, a law. */
+static int layout_ok(const grn_yjunction_layout *y)
+{
+    if (!y || y->struct_size != sizeof *y || !grn__positive(y->diameter) ||
+        !grn__positive(y->junction_mass))
+        return 0;
+    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
+        if (y->n[c] < 1 || !grn__positive(y->mass[c]))
+            return 0;
+    return y->law.type != NULL;
+}
 
 const char *grn_scene_model_name(grn_scene_model model)
 {
@@ -47,7 +75,7 @@ int grn_scene_model_find(const char *name, grn_scene_model *model)
 
 int grn_scene_tau(const grn_yjunction_layout *y, double vimp, double *tau)
 {
-    if (!tau || !grn__yjunction_layout_ok(y) || !grn__positive(vimp))
+    if (!tau || !layout_ok(y) || !grn__positive(vimp))
         return GRN_EINVAL;
     /* the MC's grains set the time unit (docs/theory.md) */
     return grn_stepsize_tau(&y->law, y->mass[GRN_YJUNCTION_MC], vimp, tau);
@@ -102,7 +130,7 @@ static int check_options(const grn_scene_options *o, const grn_yjunction_layout 
     if (!y || y->struct_size != sizeof *y)
         return grn__fail(err, y ? GRN_EVERSION : GRN_EINVAL,
                          "the layout is NULL or of another version");
-    if (!grn__yjunction_layout_ok(y))
+    if (!layout_ok(y))
         return grn__fail(err, GRN_EINVAL, "the layout was not filled by grn_yjunction_add()");
     int rc = check_numbers(o, err);
     if (rc == GRN_OK)
@@ -127,6 +155,7 @@ static int check_result(const grn_scene_result *out, char *err)
 typedef struct cross_contact {
     size_t i, j;
     double s[2];
+    double mass_j; /* kg */
 } cross_contact;
 
 typedef struct run {
@@ -170,13 +199,13 @@ static double linearisation_defect(const double s[2], const double du[2])
 }
 
 /* The scene's grains are checked against the simulation at the start
- * (grn__yjunction_layout_ok()), so the state is read without the public
- * getters' index checks; a non-finite state fails the stepping call. */
+ * (measure_on()), so the getters' only failure is a non-finite state,
+ * which fails the stepping call; it reads here as zero. */
 static void relative_displacement(const grn_sim *sim, size_t i, size_t j, double du[2])
 {
-    double ui[2], uj[2];
-    grn__sim_grain_displacement(sim, i, ui);
-    grn__sim_grain_displacement(sim, j, uj);
+    double ui[2] = {0.0, 0.0}, uj[2] = {0.0, 0.0};
+    grn_sim_displacement(sim, i, ui);
+    grn_sim_displacement(sim, j, uj);
     du[0] = uj[0] - ui[0];
     du[1] = uj[1] - ui[1];
 }
@@ -185,17 +214,19 @@ static void setup_cross_contacts(run *x)
 {
     const grn_yjunction_layout *y = x->y;
     double axes[GRN_YJUNCTION_CHAINS][2];
-    grn__yjunction_axes(y->alpha_deg, axes);
+    y_axes(y->alpha_deg, axes);
     x->n_cross = 0;
     for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++) {
         cross_contact cc = {y->junction, y->first[c],
-                            {y->diameter * axes[c][0], y->diameter * axes[c][1]}};
+                            {y->diameter * axes[c][0], y->diameter * axes[c][1]}, 0.0};
+        grn_sim_grain(x->sim, cc.j, &cc.mass_j, NULL, NULL);
         x->cross[x->n_cross++] = cc;
     }
     if (y->branch_contact != GRN_NONE) {
         const double *t = axes[GRN_YJUNCTION_TBC], *b = axes[GRN_YJUNCTION_BBC];
         cross_contact cc = {y->first[GRN_YJUNCTION_TBC], y->first[GRN_YJUNCTION_BBC],
-                            {y->diameter * (b[0] - t[0]), y->diameter * (b[1] - t[1])}};
+                            {y->diameter * (b[0] - t[0]), y->diameter * (b[1] - t[1])}, 0.0};
+        grn_sim_grain(x->sim, cc.j, &cc.mass_j, NULL, NULL);
         x->cross[x->n_cross++] = cc;
     }
 }
@@ -224,7 +255,7 @@ static double wave_overlap(const run *x)
 {
     const grn_yjunction_layout *y = x->y;
     double axes[GRN_YJUNCTION_CHAINS][2], zmax = 0.0;
-    grn__yjunction_axes(y->alpha_deg, axes);
+    y_axes(y->alpha_deg, axes);
     for (size_t k = 0; k < x->roles.n_incident; k++) {
         grn_yjunction_chain c = x->roles.incident[k];
         const double s[2] = {y->diameter * axes[c][0], y->diameter * axes[c][1]};
@@ -245,15 +276,15 @@ static double approaching_energy(const run *x)
     double e = 0.0;
     for (size_t k = 0; k < x->n_cross; k++) {
         const cross_contact *cc = &x->cross[k];
-        double du[2], vi[2], vj[2];
+        double du[2], vi[2] = {0.0, 0.0}, vj[2] = {0.0, 0.0};
         relative_displacement(x->sim, cc->i, cc->j, du);
-        grn__sim_grain_velocity(x->sim, cc->i, vi);
-        grn__sim_grain_velocity(x->sim, cc->j, vj);
+        grn_sim_velocity(x->sim, cc->i, vi);
+        grn_sim_velocity(x->sim, cc->j, vj);
         const double r[2] = {cc->s[0] + du[0], cc->s[1] + du[1]};
         /* dz/dt = -d|r|/dt = -(r / |r|).(v_j - v_i) */
         const double closing = -(r[0] * (vj[0] - vi[0]) + r[1] * (vj[1] - vi[1]));
         if (-stretch(cc->s, du) <= 0.0 && closing > 0.0)
-            e += 0.5 * x->sim->mass[cc->j] * (vj[0] * vj[0] + vj[1] * vj[1]);
+            e += 0.5 * cc->mass_j * (vj[0] * vj[0] + vj[1] * vj[1]);
     }
     return e;
 }
@@ -286,29 +317,24 @@ static double total_energy(const run *x)
     return sum;
 }
 
-/* Observer of a fixed-step segment: sample the linearisation error; stop
- * the stepping once auto's axial pass is rejected. */
-static int observe_linearisation(void *ctx, const grn_sim *sim)
-{
-    (void)sim;
-    run *x = ctx;
-    sample_linearisation(x);
-    return axial_rejected(x) ? AXIAL_REJECTED : GRN_OK;
-}
-
-/* Whole steps of dt toward t_target in one stepping call, sampling the
- * linearisation error every `stride` steps from inside it (an observer, so
- * that the call's end-of-call checks run once, not once per sample). */
+/* Whole steps of dt toward t_target, `stride` steps per stepping call with
+ * the linearisation error sampled after each; stops once auto's axial pass
+ * is rejected. */
 static int step_sampled(run *x, unsigned long long n, unsigned long long stride)
 {
-    if (n == 0)
-        return GRN_OK;
-    int rc = grn__sim_add_observer(x->sim, observe_linearisation, NULL, NULL, x, stride);
-    if (rc != GRN_OK)
-        return grn__fail(x->sim->err, rc, "out of memory for the linearisation sampler");
-    rc = grn_sim_step(x->sim, n);
-    grn__sim_remove_observer(x->sim, x);
-    return rc;
+    while (n > 0) {
+        const unsigned long long k = n < stride ? n : stride;
+        int rc = grn_sim_step(x->sim, k);
+        if (rc != GRN_OK)
+            return rc;
+        n -= k;
+        if (k == stride) {
+            sample_linearisation(x);
+            if (axial_rejected(x))
+                return AXIAL_REJECTED;
+        }
+    }
+    return GRN_OK;
 }
 
 /* Step to time t_target, sampling the linearisation error about
@@ -337,7 +363,7 @@ static int advance_sampled(run *x, double t_target)
     }
     double left = (t_target - t) / dt;
     if (!(left < 0x1p63)) /* (the sampling stride, chunk / dt, is smaller) */
-        return grn__fail(x->sim->err, GRN_EDOMAIN,
+        return grn_sim_set_error(x->sim, GRN_EDOMAIN,
                          "%.3g steps of dt = %g s to t = %g s are too many to count", left, dt,
                          t_target);
     unsigned long long n = left > 0.0 ? (unsigned long long)floor(left) : 0;
@@ -404,7 +430,7 @@ static int start_at_t0(run *x, at_t0 *st)
     st->e_tail0 = roles_energy(x, ro->incident, ro->n_incident, o->lead_grains + 1, 0);
     st->e_rest = total_energy(x) - st->e_inc;
     if (!(st->e_inc > 0.0))
-        return grn__fail(x->sim->err, GRN_EUNSTABLE, "no incident energy at t0");
+        return grn_sim_set_error(x->sim, GRN_EUNSTABLE, "no incident energy at t0");
     return GRN_OK;
 }
 
@@ -467,7 +493,7 @@ static int run_protocol(run *x, grn_scene_result *r)
         return rc;
     r->z_wave = x->z_wave = wave_overlap(x);
     if (!(x->z_wave > 0.0)) /* the linearisation error is relative to it */
-        return grn__fail(x->sim->err, GRN_EDOMAIN,
+        return grn_sim_set_error(x->sim, GRN_EDOMAIN,
                          "the incident wave has no overlap at t0 (a time step too long for the "
                          "scene?)");
     x->lin_max = 0.0;
@@ -513,12 +539,12 @@ static int measure_on(grn_sim *sim, const grn_yjunction_layout *y, const grn_sce
     grn_yjunction_scene_roles(o->scene, &x.roles);
     int rc = grn_scene_tau(y, o->vimp, &x.tau);
     if (rc != GRN_OK)
-        return grn__fail(sim->err, rc, "no time unit for the contact law (%s)", grn_strerror(rc));
+        return grn_sim_set_error(sim, rc, "no time unit for the contact law (%s)", grn_strerror(rc));
     grn_sim_grain_count(sim, &x.n_grains);
     for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
         if (y->first[c] >= x.n_grains || y->n[c] > x.n_grains - y->first[c] ||
             y->junction >= x.n_grains)
-            return grn__fail(sim->err, GRN_EINVAL,
+            return grn_sim_set_error(sim, GRN_EINVAL,
                              "the simulation (%zu grains) does not hold the layout's Y",
                              x.n_grains);
     const grn_integrator_type *type;
@@ -526,7 +552,7 @@ static int measure_on(grn_sim *sim, const grn_yjunction_layout *y, const grn_sce
     x.adaptive = (type->flags & GRN_INTEGRATOR_ADAPTIVE) != 0;
     x.e = malloc(x.n_grains * sizeof *x.e);
     if (!x.e)
-        return grn__fail(sim->err, GRN_ENOMEM, "out of memory for grain energies");
+        return grn_sim_set_error(sim, GRN_ENOMEM, "out of memory for grain energies");
     setup_cross_contacts(&x);
     grn_scene_result res = *r;
     rc = run_protocol(&x, &res);
@@ -542,17 +568,18 @@ int grn_scene_measure_sim(grn_sim *sim, const grn_yjunction_layout *y,
     if (!sim)
         return GRN_EINVAL;
     if (!opts)
-        return grn__fail(sim->err, GRN_EINVAL, "NULL options");
-    int rc = check_options(opts, y, sim->err);
+        return grn_sim_set_error(sim, GRN_EINVAL, "NULL options");
+    char err[GRN_ERRMSG_SIZE] = "";
+    int rc = check_options(opts, y, err);
     if (rc == GRN_OK)
-        rc = check_result(out, sim->err);
+        rc = check_result(out, err);
     if (rc != GRN_OK)
-        return rc;
+        return grn_sim_set_error(sim, rc, "%s", err);
     grn_model model;
     grn_sim_model(sim, &model);
     if ((opts->model == GRN_SCENE_MODEL_AXIAL && model != GRN_MODEL_AXIAL) ||
         (opts->model == GRN_SCENE_MODEL_PLANAR && model != GRN_MODEL_PLANAR))
-        return grn__fail(sim->err, GRN_EINVAL, "options ask for the %s model, the simulation runs "
+        return grn_sim_set_error(sim, GRN_EINVAL, "options ask for the %s model, the simulation runs "
                                                "the other one", grn_scene_model_name(opts->model));
     return measure_on(sim, y, opts, 0.0, out);
 }
