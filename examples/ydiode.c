@@ -48,7 +48,7 @@
 #define CLEAN_WARN 1e-6      /* far-end or tail energy fraction worth a warning */
 #define AUTO_TARGET 1e-6     /* --dt auto: largest error of gamma_T */
 #define CLAIMED_ACCURACY 1e-5 /* the tables' 5 decimals and the converged tolerance */
-#define FAST_TARGET 2e-6     /* --fast: the advised step's error of gamma_T (a margin of 5) */
+#define FAST_TARGET 5e-6     /* --fast: the advised step's error of gamma_T (a margin of 2) */
 #define EXIT_FLAGGED 3       /* the table is printed, but a row is flagged */
 #define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
 #define CONVERGED_N_MAX 25600 /* converged: longest chain the growth goes to */
