@@ -1,9 +1,12 @@
 /*
  * ydiode: rectification of solitary waves by the symmetric Y-shaped chain.
- * Runs the measurement protocol (scene.h, docs/yjunction.md) over branch
- * angles and directions and compares with the quasi-particle theory.
+ * Measures the energy partition over branch angles and directions and
+ * compares with the quasi-particle theory: by default with the converged
+ * protocol (transmission.h, docs/transmission.md), with --protocol paper
+ * with the paper's (scene.h, docs/yjunction.md).
  *
- *   ydiode                       the paper's sweep: alpha = 30..85 step 5, "+" and "-"
+ *   ydiode                       the converged sweep: alpha = 30..85 step 5, "+" and "-"
+ *   ydiode --protocol paper      the paper's setting (N = 50, energies 75 tau after t0)
  *   ydiode --alpha 60 --direction single --model planar
  *   ydiode --csv > gamma.csv
  *
@@ -105,17 +108,21 @@ static void print_help(void)
     printf("usage: " PROG " [--alpha DEG | --sweep FROM:TO:STEP] [--direction plus|minus|both|single]\n"
            "              [--model axial|planar|auto] [--dt S|auto] [--integrator NAME] [--n N]\n"
            "              [--vimp V] [--k K] [--law hertz|tsuji|kk] [--e E] [--A SECONDS]\n"
+           "              [--protocol converged|paper] [--cap TAU] [--n-out N] [--fast]\n"
            "              [--settle TAU] [--threads N] [--shard K/N] [--dense]\n"
            "              [--csv] [--trace FILE] [--junction-trace FILE]\n"
            "Solitary waves through the symmetric Y-shaped granular chain, against the quasi-particle theory.\n"
            "\n"
-           "Runs the measurement protocol (docs/yjunction.md) on the Y of Liu et al. for each\n"
-           "branch angle and direction and prints how the incident wave's energy divides\n"
-           "between the chains, beside the quasi-particle theory. Without options: alpha =\n"
-           "30..85 step 5, both directions, model auto, the paper's scene (N = 50 grains per\n"
-           "chain, v_imp = 1 m/s, k = 1.58e11 N/m^1.5, velocity Verlet, dt = 1e-9 s).\n"
-           "\n"
-           "Options:\n"
+           "Measures, on the Y of Liu et al. for each branch angle and direction, how the\n"
+           "incident wave's energy divides between the chains, beside the quasi-particle\n"
+           "theory. Without options: alpha = 30..85 step 5, both directions, the converged\n"
+           "protocol (docs/transmission.md: each run until the partition is steady to 1e-5 of\n"
+           "E^I over 10 tau, chains long enough that nothing returns, the planar model), the\n"
+           "paper's grains (v_imp = 1 m/s, k = 1.58e11 N/m^1.5, velocity Verlet, dt = 1e-9 s).\n"
+           "--protocol paper: the paper's protocol (docs/yjunction.md: N = 50 grains per chain,\n"
+           "energies 75 tau after t0, model auto).\n"
+           "\n");
+    printf("Options:\n"
            "  --alpha DEG            one branch angle, degrees, 30 <= DEG < 90\n"
            "  --sweep FROM:TO:STEP   the angles FROM, FROM + STEP, ... up to TO, degrees\n"
            "                         (default 30:85:5)\n"
@@ -135,18 +142,27 @@ static void print_help(void)
            "                         damped laws of the same elastic part (docs/physics.md)\n"
            "  --e E                  tsuji: the restitution coefficient, 0 < E <= 1 (default 0.9)\n"
            "  --A SECONDS            kk: the dissipative constant A, s, >= 0 (default 1e-7)\n"
-           "  --settle TAU           measure the energies TAU time units tau after t0, > %g (the\n"
-           "                         drift window; default %g); longer windows need longer\n"
+           "  --protocol P           converged (default) or paper (above)\n"
+           "  --cap TAU              converged: the longest run after t0, in tau, > 10 (default\n"
+           "                         2000); a row not settled by then is marked\n"
+           "  --n-out N              converged: output chain grains at the first try, 2 to 25600\n"
+           "                         (default 100; --n sets the incident chains'); a run that\n"
+           "                         reaches a far end is repeated with chains 4 times longer\n"
+           "  --fast                 converged: the method and step the library advises for an\n"
+           "                         error of 5e-6 in gT (the header names them)\n"
+           "  --settle TAU           paper: measure the energies TAU time units tau after t0, > %g\n"
+           "                         (the drift window; default %g); longer windows need longer\n"
            "                         chains (--n) before waves return\n"
-           "  --threads N            measure N runs at once, 1 to %u (default 1)\n"
+           "  --threads N            paper: measure N runs at once, 1 to %u (default 1)\n"
            "  --shard K/N            run only the K-th of N equal slices of the runs (with --csv\n"
            "                         only slice 1 prints the header, so the slices' outputs\n"
            "                         concatenate into the whole table)\n"
            "  --dense                step every grain instead of letting grains at rest sleep\n"
            "                         (the same numbers to round-off, slower)\n"
            "  --csv                  print CSV, one row per run (columns: docs/yjunction.md)\n"
-           "  --trace FILE           write the velocities of TBC 15, BBC 15 and MC 15 against time\n"
-           "  --junction-trace FILE  write the displacements of the junction grain and its\n"
+           "  --trace FILE           paper: write the velocities of TBC 15, BBC 15 and MC 15\n"
+           "                         against time\n"
+           "  --junction-trace FILE  paper: write the displacements of the junction grain and its\n"
            "                         neighbours against time, and the gaps opening and closing\n"
            "  -h, --help             print this help and exit\n",
            AUTO_TARGET, MIN_GRAINS, MAX_GRAINS, GRN_SCENE_DRIFT_TAU, GRN_SCENE_SETTLE_TAU,
@@ -156,7 +172,8 @@ static void print_help(void)
            "  alpha                  branch angle to the main chain's axis, degrees\n"
            "  gT, gR, gJ             fractions of the incident energy E^I transmitted into the\n"
            "                         output chains, reflected into the struck chains and left\n"
-           "                         in the junction grain (* after gT: not settled)\n"
+           "                         in the junction grain (* after gT: not settled; ! after gT:\n"
+           "                         an energy error above the table's accuracy of 1e-5)\n"
            "  th, theory             the quasi-particle theory's value (n/a where it has none:\n"
            "                         the single scene)\n"
            "  gT-/gT+, eta           the rectification: the ratio of the two directions'\n"
