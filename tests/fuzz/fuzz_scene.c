@@ -3,7 +3,9 @@
  * step-size formulas first (fuzz_theory.c); then a fuzzed Y built by
  * grn_yjunction_build(), its layout read back and sometimes tampered with,
  * its time unit, and the paper's protocol run on it by grn_scene_measure()
- * and grn_scene_measure_sim() with fuzzed scene options. Checked: documented
+ * and grn_scene_measure_sim() with fuzzed scene options, then the
+ * transmission measurement (grn_transmission_measure()) on the same
+ * simulation with fuzzed chains, ports and windows. Checked: documented
  * statuses only; a failed call writes neither its result nor its layout; the
  * failure message is non-empty, NUL-terminated and within its buffer, and
  * empty on success; an accepted measurement gives finite values in range.
@@ -264,6 +266,61 @@ static void measure(fuzz_input *in, const grn_network *net, const grn_yjunction_
         check_result(&res, so);
 }
 
+/* The transmission measurement (transmission.h) on the same simulation, with
+ * fuzzed chains, ports, tolerances and windows; a cap of at most 20 tau keeps
+ * it cheap. */
+static void transmission_on(fuzz_input *in, grn_sim *sim, const grn_network *net,
+                            const grn_yjunction_layout *layout, double vimp)
+{
+    grn_transmission_options o = GRN_TRANSMISSION_OPTIONS_INIT;
+    uint8_t flags = fuzz_byte(in);
+    o.n_incident = 1 + fuzz_byte(in) % 2;
+    for (size_t k = 0; k < o.n_incident; k++)
+        o.incident[k] = (flags & 1) ? fuzz_index(in, 4) : layout->chain[fuzz_byte(in) % 3];
+    o.n_ports = (flags & 2) ? fuzz_byte(in) % 18 : 1 + fuzz_byte(in) % 2;
+    for (size_t k = 0; k < o.n_ports && k < GRN_TRANSMISSION_MAX_PORTS; k++)
+        o.port[k] = (flags & 4) ? fuzz_index(in, 5) : layout->region[fuzz_byte(in) % 3];
+    o.junction_region = (flags & 8) ? layout->junction_region : fuzz_index(in, 5);
+    o.vimp = vimp;
+    o.timing_grain = 1 + fuzz_byte(in) % 4;
+    o.lead_grains = o.timing_grain + 1 + fuzz_byte(in) % 3;
+    o.tolerance = (flags & 16) ? fuzz_double(in, 1e-5) : fuzz_near(in, 1e-3);
+    o.window_tau = 1.0 + (double)(fuzz_byte(in) % 4);
+    o.cap_tau = (flags & 32) ? fuzz_double(in, 10.0) : o.window_tau + (double)(fuzz_byte(in) % 12);
+    o.check_tau = 0.25 + (double)(fuzz_byte(in) % 4) * 0.25;
+    o.fixed_tau = (flags & 64) ? o.cap_tau : 0.0;
+    if (flags == 0xff)
+        o.launch = (grn_transmission_launch_kind)2;
+    if (!(o.cap_tau <= 20.0) && isfinite(o.cap_tau))
+        return; /* too long for a fuzz input */
+    grn_transmission_result r = GRN_TRANSMISSION_RESULT_INIT;
+    grn_transmission_result untouched;
+    memcpy(&untouched, &r, sizeof r);
+    int rc = grn_transmission_measure(sim, net, &o, &r);
+    FUZZ_EXPECT("grn_transmission_measure", rc, GRN_OK, GRN_EINVAL, GRN_EVERSION, GRN_ERANGE,
+                GRN_EDOMAIN, GRN_ENOEVENT, GRN_EUNSUPPORTED, GRN_EUNSTABLE, GRN_ENOMEM);
+    if (rc != GRN_OK) {
+        if (!fuzz_same_bytes(&r, &untouched, sizeof r))
+            fuzz_fail("grn_transmission_measure wrote *out on failure (%s)", grn_status_name(rc));
+        if (grn_sim_last_error(sim)[0] == '\0')
+            fuzz_fail("grn_transmission_measure failed (%s) without a message",
+                      grn_status_name(rc));
+        return;
+    }
+    const double fields[] = {r.gamma_t, r.gamma_r, r.gamma_j, r.gamma_d, r.energy_error,
+                             r.drift, r.approaching_fraction, r.far_end_fraction,
+                             r.tail_exchange, r.e_incident, r.tau, r.t0, r.t_end, r.t_end_tau};
+    for (size_t k = 0; k < sizeof fields / sizeof fields[0]; k++)
+        if (!isfinite(fields[k]))
+            fuzz_fail("grn_transmission_measure: result field %zu is %g", k, fields[k]);
+    if (r.settled != (r.reasons == 0) || r.n_ports != o.n_ports || !(r.e_incident > 0.0))
+        fuzz_fail("grn_transmission_measure: settled %d, reasons %u, %zu ports, E^I %g",
+                  r.settled, r.reasons, r.n_ports, r.e_incident);
+    if (!(r.t_end_tau <= o.cap_tau * (1.0 + 1e-9) + o.check_tau))
+        fuzz_fail("grn_transmission_measure ran to %g tau past a cap of %g", r.t_end_tau,
+                  o.cap_tau);
+}
+
 static void measure_on(fuzz_input *in, grn_sim *sim, const grn_yjunction_layout *layout,
                        const grn_scene_options *so)
 {
@@ -297,6 +354,7 @@ static void measure_sim(fuzz_input *in, const grn_network *net,
     if (grn_sim_create(&sim, net, &opts) != GRN_OK)
         return;
     measure_on(in, sim, layout, so);
+    transmission_on(in, sim, net, layout, so->vimp);
     grn_sim_destroy(sim);
 }
 
