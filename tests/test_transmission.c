@@ -95,9 +95,35 @@ static void test_straight_chain_transmits_everything(void **state)
     assert_near(r.gamma_j, 0.0, 0.0);
     assert_below(fabs(r.gamma_d), 1e-15); /* Hertz: nothing dissipates */
     /* it stops at the first steady window after the wave crossed: a wave
-     * needs about a tau per grain to the joint (30 grains) */
-    assert_true(r.t_end_tau > 30.0 && r.t_end_tau < 100.0);
+     * needs about a tau per grain to the joint (30 grains), about 5 more
+     * until its tail has crossed, then the 10 tau window: 45 tau, 60 with a
+     * margin (a wave leaving the joint taken for one coming in holds it
+     * until it has passed grain 40 of b, 40 tau later) */
+    assert_true(r.t_end_tau > 30.0 && r.t_end_tau < 60.0);
     assert_near(r.t_end_tau, (r.t_end - r.t0) / r.tau, 1e-12 * r.t_end_tau);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
+/* An output chain of 10 grains: the wave reaches its far end (about 40 tau
+ * after t0) before the partition can be steady over a window (48 tau with
+ * a long one), so the run stops there, unsettled, and says why. */
+static void test_a_far_end_stops_the_run(void **state)
+{
+    (void)state;
+    size_t a, b;
+    grn_network *net = straight_line(60, 10, &a, &b);
+    grn_sim *sim = tu_sim(net, 1e-9, GRN_MODEL_AXIAL);
+    grn_transmission_options o = GRN_TRANSMISSION_OPTIONS_INIT;
+    o.n_incident = 1;
+    o.incident[0] = a;
+    o.n_ports = 1;
+    o.port[0] = region_of(net, "b");
+    grn_transmission_result r = measure(sim, net, &o);
+    assert_int_equal(r.settled, 0);
+    assert_true((r.reasons & GRN_TRANSMISSION_FAR_END) != 0);
+    assert_true(r.far_end_fraction > o.tolerance);
+    assert_true(r.t_end_tau < 48.0);
     grn_sim_destroy(sim);
     grn_network_destroy(net);
 }
@@ -183,6 +209,34 @@ static void test_a_late_settling_case_is_caught(void **state)
     grn_network_destroy(net);
 }
 
+/*
+ * 65 degrees "-", planar: after the main collision the junction keeps
+ * feeding the branches in pulses, and energy trickles in from the main
+ * chain for about 175 tau; at single checks in between nothing seems to
+ * approach. The settled value must hold: a run twice as long moves gamma_T
+ * by no more than the tolerance (an early stop at 150 tau is off by 5e-5).
+ */
+static void test_a_settled_value_holds(void **state)
+{
+    (void)state;
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = 65.0;
+    yo.n_branch = 400;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_network *net = NULL;
+    assert_ok(grn_yjunction_build(&net, &yo, &y));
+    grn_sim *sim = tu_sim(net, 1e-9, GRN_MODEL_PLANAR);
+    grn_transmission_options o = y_options(&y, GRN_YJUNCTION_MINUS);
+    grn_transmission_result done = measure(sim, net, &o);
+    assert_int_equal(done.settled, 1);
+    o.fixed_tau = 2.0 * done.t_end_tau;
+    grn_transmission_result later = measure(sim, net, &o);
+    assert_near(done.gamma_t, later.gamma_t, o.tolerance);
+    assert_near(done.gamma_r, later.gamma_r, o.tolerance);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+}
+
 typedef struct strike_ctx {
     size_t chain;
     int calls, status;
@@ -261,8 +315,10 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reason_names),
         cmocka_unit_test(test_straight_chain_transmits_everything),
+        cmocka_unit_test(test_a_far_end_stops_the_run),
         cmocka_unit_test(test_fixed_window_is_the_y_scene),
         cmocka_unit_test(test_a_late_settling_case_is_caught),
+        cmocka_unit_test(test_a_settled_value_holds),
         cmocka_unit_test(test_launch_callback),
         cmocka_unit_test(test_energy_error_above_the_tolerance_is_flagged),
     };
