@@ -80,7 +80,8 @@ typedef struct args {
     double cap;    /* converged: longest run after t0, tau */
     int fast;      /* --fast: method and step from the library's advice */
     int dt_given, integrator_given; /* --dt, --integrator on the command line */
-    int settle_given, converged_given; /* --settle; --cap or --n-out */
+    int settle_given, converged_given; /* --settle; --cap, --n-out or --final-state */
+    int final_state; /* --final-state */
 } args;
 
 enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
@@ -148,6 +149,8 @@ static void print_help(void)
            "  --n-out N              converged: output chain grains at the first try, 2 to 25600\n"
            "                         (default 100; --n sets the incident chains'); a run that\n"
            "                         reaches a far end is repeated with chains 4 times longer\n"
+           "  --final-state          converged: after the table, the displacements and velocities\n"
+           "                         of J0, MC 1, TBC 1 and BBC 1 when each run ended\n"
            "  --fast                 converged: the method and step the library advises for an\n"
            "                         error of 5e-6 in gT (the header names them)\n"
            "  --settle TAU           paper: measure the energies TAU time units tau after t0, > %g\n"
@@ -548,6 +551,10 @@ static int parse_args(int argc, char **argv, args *a)
             a->fast = 1;
             continue;
         }
+        if (strcmp(opt, "--final-state") == 0) {
+            a->final_state = a->converged_given = 1;
+            continue;
+        }
         if (cli_is_help(opt)) {
             print_help();
             return -1;
@@ -572,7 +579,7 @@ static int parse_args(int argc, char **argv, args *a)
                                  "--protocol paper");
     if (a->converged_given && a->protocol == PROTOCOL_PAPER)
         return cli_bad_value(PROG, "--protocol", "paper",
-                             "--cap and --n-out belong to the converged protocol");
+                             "--cap, --n-out and --final-state belong to the converged protocol");
     if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
         return cli_bad_value(PROG, "--fast", "",
                              "--fast chooses the method and the step of the converged protocol: "
@@ -595,6 +602,9 @@ typedef struct row {
     double t_end_tau;
     size_t n_incident, n_output;
     int converged; /* 1: measured by the converged protocol */
+    /* converged: displacement (over d) and velocity (m/s) at t_end of J0, MC 1,
+     * TBC 1 and BBC 1 (--final-state) */
+    double final_u[4][2], final_v[4][2];
 } row;
 
 static int fail_run(const char *what, double alpha, grn_yjunction_scene scene, int rc,
@@ -990,6 +1000,14 @@ static void converged_fill(const args *a, grn_sim *sim, const grn_yjunction_layo
     r->steps += t->steps;
     r->cpu_s += t->cpu_s;
     r->runs++;
+    const size_t grains[4] = {y->junction, y->first[GRN_YJUNCTION_MC], y->first[GRN_YJUNCTION_TBC],
+                              y->first[GRN_YJUNCTION_BBC]};
+    for (int k = 0; k < 4; k++) {
+        grn_sim_displacement(sim, grains[k], w->final_u[k]);
+        grn_sim_velocity(sim, grains[k], w->final_v[k]);
+        w->final_u[k][0] /= y->diameter;
+        w->final_u[k][1] /= y->diameter;
+    }
     w->converged = 1;
     w->settled = t->settled;
     w->reasons = t->reasons;
@@ -1278,6 +1296,23 @@ static void print_summary(const row *rows, size_t n)
                "use a longer chain (--n)\n", clean);
 }
 
+/* --final-state: where the grains around the junction are, and how they
+ * move, when the converged measurement ends. */
+static void print_final_state(const row *rows, size_t n)
+{
+    static const char *const names[4] = {"J0", "MC1", "TBC1", "BBC1"};
+    printf("\n  at t_end: displacement / d (x, y) and velocity, m/s (x, y)\n");
+    for (size_t k = 0; k < n; k++) {
+        printf(" %5g %-6s %7.1f tau", rows[k].alpha, grn_yjunction_scene_name(rows[k].scene),
+               rows[k].t_end_tau);
+        for (int g = 0; g < 4; g++)
+            printf("  %s (%+.4f, %+.4f) (%+.4f, %+.4f)", names[g], rows[k].final_u[g][0] + 0.0,
+                   rows[k].final_u[g][1] + 0.0, rows[k].final_v[g][0] + 0.0,
+                   rows[k].final_v[g][1] + 0.0);
+        printf("\n");
+    }
+}
+
 /* Rows whose numbers do not hold what the table claims: an energy error
  * above CLAIMED_ACCURACY, or a converged row that did not settle. Named on
  * stderr; EXIT_FLAGGED if there is one. */
@@ -1430,7 +1465,7 @@ int main(int argc, char **argv)
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
               GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
-              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0};
+              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;
@@ -1463,6 +1498,8 @@ int main(int argc, char **argv)
             print_dissipation(mine, n_rows);
         print_legend(pairs, (a.directions & DIR_SINGLE) != 0);
         print_summary(mine, n_rows);
+        if (a.final_state)
+            print_final_state(mine, n_rows);
     }
     if (status == 0)
         status = report_flags(&a, mine, n_rows);

@@ -171,7 +171,9 @@ says "--settle" "--protocol paper"
 refused ydiode --protocol classic
 says "--protocol 'classic'" "converged or paper"
 refused ydiode --protocol paper --cap 100
-says "--cap and --n-out belong to the converged protocol"
+says "--cap, --n-out and --final-state belong to the converged protocol"
+refused ydiode --protocol paper --final-state
+says "--final-state belong to the converged protocol"
 refused ydiode --cap 5
 says "--cap '5'" "above the 10 tau"
 refused ydiode --n-out 1
