@@ -778,6 +778,29 @@ int grn_sim_chain(const grn_sim *s, size_t chain, size_t *first, size_t *n, doub
     return GRN_OK;
 }
 
+int grn_sim_contact_count(const grn_sim *s, size_t *count)
+{
+    if (!s || !count)
+        return GRN_EINVAL;
+    *count = s->n_contacts;
+    return GRN_OK;
+}
+
+int grn_sim_contact(const grn_sim *s, size_t c, size_t *i, size_t *j, grn_force_law *law)
+{
+    if (!s)
+        return GRN_EINVAL;
+    if (c >= s->n_contacts)
+        return GRN_ERANGE; /* a const getter records no message (status.h) */
+    if (i)
+        *i = s->ci[c];
+    if (j)
+        *j = s->cj[c];
+    if (law)
+        *law = s->laws[s->claw[c]];
+    return GRN_OK;
+}
+
 int grn_sim_strike_chain(grn_sim *s, size_t chain, double vimp)
 {
     if (!s)

@@ -1437,6 +1437,10 @@ static int valid_sim(fixture *fx)
     X(M, chain_count_out_null, "grn_sim_chain_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(fx->sim, NULL);) \
     X(M, chain_null, "grn_sim_chain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain(NULL, 0, NULL, NULL, NULL);) \
     X(M, chain_range, "grn_sim_chain: chain 5", GRN_ERANGE, ERR_NONE, return grn_sim_chain(fx->sim, 5, NULL, NULL, NULL);) \
+    X(M, contact_count_null, "grn_sim_contact_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(NULL, &fx->out.z[0]);) \
+    X(M, contact_count_out_null, "grn_sim_contact_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(fx->sim, NULL);) \
+    X(M, contact_null, "grn_sim_contact: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact(NULL, 0, NULL, NULL, NULL);) \
+    X(M, contact_range, "grn_sim_contact: contact 5", GRN_ERANGE, ERR_NONE, return grn_sim_contact(fx->sim, 5, NULL, NULL, NULL);) \
     X(M, is_junction_null, "grn_sim_is_junction: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_is_junction(NULL, 0, &fx->out.i);) \
     X(M, is_junction_range, "grn_sim_is_junction: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_is_junction(fx->sim, CHAIN_N, &fx->out.i);) \
     X(M, is_junction_big, "grn_sim_is_junction: g = 100 (a grain of the Y)", GRN_ERANGE, ERR_NONE, \

@@ -312,6 +312,19 @@ static void test_grain_and_chain_getters_report_the_network(void **state)
         assert_ok(grn_network_grain(f->net, g, &net_m, &net_r, net_ref, NULL));
         assert_true(m == net_m && r == net_r && ref[0] == net_ref[0] && ref[1] == net_ref[1]);
     }
+    size_t n_contacts = 0, net_contacts = 0;
+    assert_ok(grn_sim_contact_count(f->sim, &n_contacts));
+    assert_ok(grn_network_contact_count(f->net, &net_contacts));
+    assert_int_equal(n_contacts, net_contacts);
+    for (size_t ct = 0; ct < n_contacts; ct++) {
+        size_t i, j, net_i, net_j;
+        grn_force_law law, net_law;
+        assert_ok(grn_sim_contact(f->sim, ct, &i, &j, &law));
+        assert_ok(grn_network_contact(f->net, ct, &net_i, &net_j, &net_law));
+        assert_true(i == net_i && j == net_j && law.type == net_law.type &&
+                    law.params[0] == net_law.params[0]);
+    }
+    assert_status(grn_sim_contact(f->sim, n_contacts, NULL, NULL, NULL), GRN_ERANGE);
     double ref[2];
     assert_int_equal(grn_sim_set_error(f->sim, GRN_ERANGE, "grain %d", 12), GRN_ERANGE);
     assert_string_equal(grn_sim_last_error(f->sim), "grain 12");

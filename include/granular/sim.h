@@ -155,6 +155,18 @@ GRN_API int grn_sim_chain_count(const grn_sim *sim, size_t *count);
 GRN_API int grn_sim_chain(const grn_sim *sim, size_t chain, size_t *first, size_t *n,
                           double axis[2]);
 
+/** Number of contacts the simulation copied (the network's, in its order). */
+GRN_API int grn_sim_contact_count(const grn_sim *sim, size_t *count);
+
+/**
+ * Contact c of the simulation: its grains i and j and its law, as
+ * grn_network_contact() reports them for the network it was created from
+ * (same index). Any output may be NULL.
+ * @return GRN_OK, GRN_EINVAL (sim NULL) or GRN_ERANGE (no such contact)
+ */
+GRN_API int grn_sim_contact(const grn_sim *sim, size_t c, size_t *i, size_t *j,
+                            grn_force_law *law);
+
 /** Back to rest: zero displacements and velocities, t = 0, errors cleared. */
 GRN_API int grn_sim_reset(grn_sim *sim);
 
