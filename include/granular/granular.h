@@ -32,5 +32,6 @@
 #include "granular/bands.h"
 #include "granular/spectrum.h"
 #include "granular/linchain.h"
+#include "granular/solitary.h"
 
 #endif
