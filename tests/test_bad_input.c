@@ -46,6 +46,7 @@
 #include "granular/scene.h"
 #include "granular/sim.h"
 #include "granular/spectrum.h"
+#include "granular/solitary.h"
 #include "granular/status.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
@@ -2630,6 +2631,169 @@ static int valid_linchain(fixture *fx)
 
 MODULE_TEST(LINCHAIN, valid_linchain)
 
+/* ------------------------------------------------------------------------ */
+/* solitary.h                                                               */
+
+/* grn_solitary_create() with one option changed. */
+#define SOL_WITH(field, value)                                                 \
+    grn_solitary_options o = GRN_SOLITARY_OPTIONS_INIT;                        \
+    o.field = value;                                                           \
+    grn_solitary *w = NULL;                                                    \
+    const int rc = grn_solitary_create(&w, &o);                                \
+    grn_solitary_destroy(w);                                                   \
+    return rc;
+
+/* Call f on a default (Hertz) profile. */
+static int with_profile(fixture *fx, int (*f)(fixture *fx, const grn_solitary *w))
+{
+    grn_solitary *w = NULL;
+    int rc = grn_solitary_create(&w, NULL);
+    if (rc == GRN_OK)
+        rc = f(fx, w);
+    grn_solitary_destroy(w);
+    return rc;
+}
+
+static int sol_info_size0(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    grn_solitary_info info = GRN_SOLITARY_INFO_INIT;
+    info.struct_size = 0;
+    return grn_solitary_get_info(w, &info);
+}
+static int sol_info_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_get_info(w, NULL);
+}
+static int sol_sample_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_sample(w, NAN, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_sample_inf(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_sample(w, -INFINITY, &fx->out.d[0], NULL);
+}
+static int sol_scale_mass0(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, 0.0, 1e9, 1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_k_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, MASS, NAN, 1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_v_neg(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, MASS, 1e9, -1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_overflow(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, 1.0, 1e-300, DBL_MAX, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_speed_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_speed(w, MASS, 1e9, 1.0, NULL);
+}
+static int sol_speed_v_inf(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_speed(w, MASS, 1e9, INFINITY, &fx->out.d[0]);
+}
+static int sol_place_chain5(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, 5, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_center_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, NAN, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_direction0(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.0, (grn_solitary_direction)0, 1.0);
+}
+static int sol_place_v_zero(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_FIRST, 0.0);
+}
+static int sol_place_short(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.5, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_sim_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_place(w, NULL, 0, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+
+static int valid_solitary(fixture *fx)
+{
+    grn_solitary *w = NULL;
+    int rc = grn_solitary_create(&w, NULL);
+    if (rc == GRN_OK)
+        rc = grn_solitary_sample(w, 0.5, &fx->out.d[0], &fx->out.d[1]);
+    grn_solitary_destroy(w);
+    return rc;
+}
+
+#define SOLITARY_CASES(X, M)                                                   \
+    X(M, create_out_null, "grn_solitary_create: out NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_create(NULL, NULL);) \
+    X(M, create_size0, "grn_solitary_create: struct_size 0", GRN_EVERSION, ERR_NONE, SOL_WITH(struct_size, 0)) \
+    X(M, create_p_one, "grn_solitary_create: exponent 1 (no solitary wave)", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 1.0)) \
+    X(M, create_p_nan, "grn_solitary_create: exponent NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, NAN)) \
+    X(M, create_p_big, "grn_solitary_create: exponent 17", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 17.0)) \
+    X(M, create_ppg_odd, "grn_solitary_create: points_per_grain 3", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 3u)) \
+    X(M, create_ppg_zero, "grn_solitary_create: points_per_grain 0", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 0u)) \
+    X(M, create_ppg_big, "grn_solitary_create: points_per_grain 2048", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 2048u)) \
+    X(M, create_half_one, "grn_solitary_create: half_width 1", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 1u)) \
+    X(M, create_half_big, "grn_solitary_create: half_width 257", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 257u)) \
+    X(M, create_half_short, "grn_solitary_create: half_width 2 (the Hertz tails do not fit)", GRN_EDOMAIN, ERR_NONE, SOL_WITH(half_width, 2u)) \
+    X(M, create_tol_nan, "grn_solitary_create: tolerance NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, NAN)) \
+    X(M, create_tol_small, "grn_solitary_create: tolerance 1e-16", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-16)) \
+    X(M, create_tol_big, "grn_solitary_create: tolerance 1e-5", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-5)) \
+    X(M, create_iter0, "grn_solitary_create: max_iterations 0", GRN_EINVAL, ERR_NONE, SOL_WITH(max_iterations, 0u)) \
+    X(M, create_iter1, "grn_solitary_create: max_iterations 1 (not converged)", GRN_EUNSTABLE, ERR_NONE, SOL_WITH(max_iterations, 1u)) \
+    X(M, destroy_null, "grn_solitary_destroy: NULL is a no-op", GRN_OK, ERR_NONE, grn_solitary_destroy(NULL); return GRN_OK;) \
+    X(M, info_w_null, "grn_solitary_get_info: w NULL", GRN_EINVAL, ERR_NONE, \
+      grn_solitary_info i = GRN_SOLITARY_INFO_INIT; return grn_solitary_get_info(NULL, &i);) \
+    X(M, info_null, "grn_solitary_get_info: info NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_info_null);) \
+    X(M, info_size0, "grn_solitary_get_info: struct_size 0", GRN_EVERSION, ERR_NONE, return with_profile(fx, sol_info_size0);) \
+    X(M, sample_null, "grn_solitary_sample: w NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_sample(NULL, 0.0, &fx->out.d[0], NULL);) \
+    X(M, sample_nan, "grn_solitary_sample: offset NaN", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_sample_nan);) \
+    X(M, sample_inf, "grn_solitary_sample: offset -inf", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_sample_inf);) \
+    X(M, scale_null, "grn_solitary_scale: w NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_solitary_scale(NULL, MASS, 1e9, 1.0, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, scale_mass0, "grn_solitary_scale: mass 0", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_mass0);) \
+    X(M, scale_k_nan, "grn_solitary_scale: k NaN", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_k_nan);) \
+    X(M, scale_v_neg, "grn_solitary_scale: v_peak -1", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_v_neg);) \
+    X(M, scale_overflow, "grn_solitary_scale: v_peak DBL_MAX, k 1e-300 (a overflows)", GRN_EDOMAIN, ERR_NONE, \
+      return with_profile(fx, sol_scale_overflow);) \
+    X(M, speed_w_null, "grn_solitary_speed: w NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_speed(NULL, MASS, 1e9, 1.0, &fx->out.d[0]);) \
+    X(M, speed_out_null, "grn_solitary_speed: out NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_speed_null);) \
+    X(M, speed_v_inf, "grn_solitary_speed: v_peak +inf", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_speed_v_inf);) \
+    X(M, place_sim_null, "grn_solitary_place: sim NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_place_sim_null);) \
+    X(M, place_w_null, "grn_solitary_place: w NULL", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_place(NULL, fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, place_chain5, "grn_solitary_place: chain 5", GRN_ERANGE, ERR_SIM, return with_profile(fx, sol_place_chain5);) \
+    X(M, place_center_nan, "grn_solitary_place: center NaN", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_center_nan);) \
+    X(M, place_direction0, "grn_solitary_place: direction 0", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_direction0);) \
+    X(M, place_v_zero, "grn_solitary_place: v_peak 0", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_v_zero);) \
+    X(M, place_short, "grn_solitary_place: a 6-grain chain (the tails do not fit)", GRN_EDOMAIN, ERR_SIM, \
+      return with_profile(fx, sol_place_short);) \
+    X(M, launch_sim_null, "grn_solitary_launch: sim NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_solitary_launch(NULL, 0, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_chain5, "grn_solitary_launch: chain 5", GRN_ERANGE, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, 5, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_direction2, "grn_solitary_launch: direction 2", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.0, (grn_solitary_direction)2, 1.0);) \
+    X(M, launch_v_nan, "grn_solitary_launch: v_peak NaN", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_LAST, NAN);) \
+    X(M, launch_center_inf, "grn_solitary_launch: center +inf", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, INFINITY, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_short, "grn_solitary_launch: a 6-grain chain (the tails do not fit)", GRN_EDOMAIN, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.5, GRN_SOLITARY_TOWARD_FIRST, 1.0);)
+
+MODULE_TEST(SOLITARY, valid_solitary)
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -2641,7 +2805,7 @@ int main(void)
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
-        cmocka_unit_test(test_RESTITUTION),
+        cmocka_unit_test(test_RESTITUTION), cmocka_unit_test(test_SOLITARY),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
