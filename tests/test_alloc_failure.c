@@ -347,6 +347,48 @@ static int linear_scenario(void)
     return rc;
 }
 
+/* The exact solitary wave: a profile on a power-of-two grid (in-place
+ * FFTs) and on one that is not (Bluestein's workspace), placed and
+ * launched on a chain. */
+static int solitary_scenario(void)
+{
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    grn_solitary *w = NULL, *odd = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 30;
+    int rc = grn_network_create(&net);
+    if (rc == GRN_OK)
+        rc = grn_chain_add(net, &spec, NULL);
+    if (rc == GRN_OK)
+        rc = grn_sim_create(&sim, net, NULL);
+    if (rc == GRN_OK) {
+        rc = grn_solitary_create(&w, NULL);
+        EXPECT_NULL_ON_FAILURE(rc, w);
+    }
+    if (rc == GRN_OK)
+        rc = grn_solitary_place(w, sim, 0, 15.0, GRN_SOLITARY_TOWARD_LAST, 1.0);
+    if (rc == GRN_OK)
+        rc = grn_solitary_launch(sim, 0, 14.5, GRN_SOLITARY_TOWARD_FIRST, 0.5);
+    if (rc == GRN_OK) {
+        grn_solitary_options o = GRN_SOLITARY_OPTIONS_INIT;
+        o.half_width = 12u; /* 384 points */
+        rc = grn_solitary_create(&odd, &o);
+        EXPECT_NULL_ON_FAILURE(rc, odd);
+    }
+    grn_solitary_destroy(odd);
+    grn_solitary_destroy(w);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return rc;
+}
+
+static void test_solitary_allocations_fail_cleanly(void **state)
+{
+    (void)state;
+    walk(solitary_scenario, "solitary");
+}
+
 static void test_chain_allocations_fail_cleanly(void **state)
 {
     (void)state;
@@ -385,6 +427,7 @@ int main(void)
         cmocka_unit_test(test_sweep_allocations_fail_cleanly),
         cmocka_unit_test(test_device_allocations_fail_cleanly),
         cmocka_unit_test(test_linear_allocations_fail_cleanly),
+        cmocka_unit_test(test_solitary_allocations_fail_cleanly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
