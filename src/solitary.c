@@ -19,6 +19,8 @@
 #define FIRST_HALF_WIDTH 8u   /* grains: the automatic window starts here */
 #define MAX_HALF_WIDTH 256u   /* and doubles up to here */
 #define MAX_EXPONENT 16.0
+#define FIRST_POINTS_PER_GRAIN 16u /* the automatic grid starts here */
+#define MIN_POINTS_PER_GRAIN 4u
 #define MAX_POINTS_PER_GRAIN 1024u
 /* The grid's round-off floor, relative to the peak: an FFT of n points
  * leaves about eps log2(n) of noise; values below this many eps count as
@@ -156,6 +158,24 @@ static int solve(solve_work *w, double p, double tol, unsigned max_it, double *r
     return GRN_EUNSTABLE;
 }
 
+/* Whether the grid resolves f(u): the top quarter of its spectrum (|q| from
+ * 3/4 of the Nyquist wavenumber up) is below the round-off floor of its
+ * mean, sum_j f(u_j) (f >= 0). Leaves the spectra of f(u) and u in w. */
+static int spectrum_is_resolved(solve_work *w, double p, int *resolved)
+{
+    int rc = transform_iterate(w, p);
+    if (rc != GRN_OK)
+        return rc;
+    double top = 0.0;
+    for (size_t k = 0; k < w->n; k++) {
+        size_t from_zero = k <= w->n / 2 ? k : w->n - k;
+        if (4 * from_zero >= 3 * (w->n / 2))
+            top = fmax(top, hypot(w->fr[k], w->fi[k]));
+    }
+    *resolved = top <= TAIL_NOISE_EPS * DBL_EPSILON * w->fr[0];
+    return GRN_OK;
+}
+
 /* Whether every grid value in the outer quarter of the window is below the
  * round-off floor of the peak. */
 static int outer_quarter_is_zero(const solve_work *w)
@@ -258,8 +278,9 @@ static int check_options(const grn_solitary_options *o)
         return GRN_EVERSION;
     if (!(o->exponent > 1.0 && o->exponent <= MAX_EXPONENT))
         return GRN_EINVAL;
-    if (o->points_per_grain < 2 || o->points_per_grain > MAX_POINTS_PER_GRAIN ||
-        o->points_per_grain % 2 != 0)
+    if (o->points_per_grain != 0 &&
+        (o->points_per_grain < MIN_POINTS_PER_GRAIN || o->points_per_grain > MAX_POINTS_PER_GRAIN ||
+         o->points_per_grain % 2 != 0))
         return GRN_EINVAL;
     if (o->half_width == 1 || o->half_width > MAX_HALF_WIDTH)
         return GRN_EINVAL;
@@ -268,27 +289,39 @@ static int check_options(const grn_solitary_options *o)
     return GRN_OK;
 }
 
-/* Solve on windows of half-width `half` (doubled while automatic and the
- * tails do not fit); leaves the converged grid in w. */
+/* Solve on windows of half-width `half` and grids of `ppg` points per
+ * grain, each doubled while automatic (0 in the options) and the tails do
+ * not fit or f(u) is not resolved; leaves the converged grid in w. */
 static int solve_window(const grn_solitary_options *o, solve_work *w, double *residual,
                         unsigned *iterations)
 {
     unsigned half = o->half_width ? o->half_width : FIRST_HALF_WIDTH;
+    unsigned ppg = o->points_per_grain ? o->points_per_grain : FIRST_POINTS_PER_GRAIN;
     for (;;) {
-        size_t n = (size_t)half * 2u * o->points_per_grain;
-        int rc = work_alloc(w, n, 1.0 / o->points_per_grain, (double)half);
+        size_t n = (size_t)half * 2u * ppg;
+        int rc = work_alloc(w, n, 1.0 / ppg, (double)half);
         if (rc != GRN_OK)
             return rc;
         rc = solve(w, o->exponent, o->tolerance, o->max_iterations, residual, iterations);
+        int resolved = 0;
+        if (rc == GRN_OK)
+            rc = spectrum_is_resolved(w, o->exponent, &resolved);
         if (rc != GRN_OK)
             return rc;
-        if (outer_quarter_is_zero(w))
+        int fits = outer_quarter_is_zero(w);
+        if (resolved && fits)
             return GRN_OK;
         free(w->u);
         w->u = NULL;
-        if (o->half_width || 2u * half > MAX_HALF_WIDTH)
-            return GRN_EDOMAIN;
-        half *= 2u;
+        if (!resolved) {
+            if (o->points_per_grain || 2u * ppg > MAX_POINTS_PER_GRAIN)
+                return GRN_EDOMAIN;
+            ppg *= 2u;
+        } else {
+            if (o->half_width || 2u * half > MAX_HALF_WIDTH)
+                return GRN_EDOMAIN;
+            half *= 2u;
+        }
     }
 }
 

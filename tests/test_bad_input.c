@@ -2741,12 +2741,13 @@ static int valid_solitary(fixture *fx)
     X(M, create_p_one, "grn_solitary_create: exponent 1 (no solitary wave)", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 1.0)) \
     X(M, create_p_nan, "grn_solitary_create: exponent NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, NAN)) \
     X(M, create_p_big, "grn_solitary_create: exponent 17", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 17.0)) \
-    X(M, create_ppg_odd, "grn_solitary_create: points_per_grain 3", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 3u)) \
-    X(M, create_ppg_zero, "grn_solitary_create: points_per_grain 0", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 0u)) \
+    X(M, create_ppg_odd, "grn_solitary_create: points_per_grain 5", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 5u)) \
+    X(M, create_ppg_two, "grn_solitary_create: points_per_grain 2", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 2u)) \
     X(M, create_ppg_big, "grn_solitary_create: points_per_grain 2048", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 2048u)) \
     X(M, create_half_one, "grn_solitary_create: half_width 1", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 1u)) \
     X(M, create_half_big, "grn_solitary_create: half_width 257", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 257u)) \
     X(M, create_half_short, "grn_solitary_create: half_width 2 (the Hertz tails do not fit)", GRN_EDOMAIN, ERR_NONE, SOL_WITH(half_width, 2u)) \
+    X(M, create_ppg_coarse, "grn_solitary_create: points_per_grain 4 (f(R) not resolved)", GRN_EDOMAIN, ERR_NONE, SOL_WITH(points_per_grain, 4u)) \
     X(M, create_tol_nan, "grn_solitary_create: tolerance NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, NAN)) \
     X(M, create_tol_small, "grn_solitary_create: tolerance 1e-16", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-16)) \
     X(M, create_tol_big, "grn_solitary_create: tolerance 1e-5", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-5)) \

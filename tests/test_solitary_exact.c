@@ -120,16 +120,18 @@ static void test_profile_solves_the_travelling_wave_equation(void **state)
     assert_profile_solves_its_equations(1.2, 1e-12);
 }
 
-/* Spectral convergence: the profile on 4, 8, 16 and 32 points per grain
+/* Spectral convergence: the profile on 8, 16 and 32 points per grain
  * agrees with the one on 64 to round-off (1e-13 of the peak) at off-grid
- * offsets, and the residual is below the tolerance on every grid. */
+ * offsets, and the residual is below the tolerance on every grid; 4 points
+ * per grain leave the top of the spectrum of f(R) above round-off and are
+ * refused. */
 static void test_profile_converges_with_the_grid(void **state)
 {
     (void)state;
     grn_solitary *fine = make_profile(1.5, 64);
     grn_solitary_info fi = info_of(fine);
-    const unsigned grids[] = {4, 8, 16, 32};
-    for (size_t g = 0; g < 4; g++) {
+    const unsigned grids[] = {8, 16, 32};
+    for (size_t g = 0; g < 3; g++) {
         grn_solitary *w = make_profile(1.5, grids[g]);
         grn_solitary_info in = info_of(w);
         assert_below(in.residual, 1e-14);
@@ -140,6 +142,32 @@ static void test_profile_converges_with_the_grid(void **state)
         grn_solitary_destroy(w);
     }
     grn_solitary_destroy(fine);
+    grn_solitary_options o = GRN_SOLITARY_OPTIONS_INIT;
+    o.points_per_grain = 4;
+    grn_solitary *coarse = NULL;
+    assert_status(grn_solitary_create(&coarse, &o), GRN_EDOMAIN);
+    assert_null(coarse);
+}
+
+/* The automatic grid and window follow the exponent: a narrow wave (p = 5)
+ * gets a finer grid, a wide one (p = 1.1) a longer window, and both match
+ * the profile made on a fixed finer grid to round-off. */
+static void test_automatic_grid_and_window(void **state)
+{
+    (void)state;
+    const double ps[] = {5.0, 1.1};
+    for (size_t i = 0; i < 2; i++) {
+        grn_solitary *w = make_profile(ps[i], 0), *fine = make_profile(ps[i], 128);
+        grn_solitary_info in = info_of(w), fi = info_of(fine);
+        assert_true(in.points / (2.0 * in.half_width) >= (ps[i] > 2.0 ? 32.0 : 16.0));
+        assert_true(in.half_width >= (ps[i] < 1.2 ? 16.0 : 8.0));
+        for (double x = 0.0; x < in.tail; x += 0.173) {
+            assert_near(strain_at(w, x), strain_at(fine, x), 1e-13 * fi.peak_strain);
+            assert_near(velocity_at(w, x), velocity_at(fine, x), 1e-13 * fi.peak_velocity);
+        }
+        grn_solitary_destroy(w);
+        grn_solitary_destroy(fine);
+    }
 }
 
 /* The Hertz wave: even, peak 1.4873593743494 (independent of the grid and
@@ -675,6 +703,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_profile_solves_the_travelling_wave_equation),
         cmocka_unit_test(test_profile_converges_with_the_grid),
+        cmocka_unit_test(test_automatic_grid_and_window),
         cmocka_unit_test(test_hertz_profile_shape),
         cmocka_unit_test(test_lattice_energy_is_independent_of_the_phase),
         cmocka_unit_test(test_speed_scales_with_amplitude_mass_and_stiffness),

@@ -67,8 +67,9 @@ extern "C" {
 typedef struct grn_solitary_options {
     size_t struct_size;        /**< sizeof(grn_solitary_options) */
     double exponent;           /**< p of F = k z^p, 1 < p <= 16; default 1.5 (Hertz) */
-    /** grid points per grain, even, 2 .. 1024; default 16 (8 already gives
-     * the Hertz profile to 1e-14) */
+    /** grid points per grain, even, 4 .. 1024, or 0 (default: 16, doubled
+     * until the top quarter of the spectrum of f(R) is below round-off, at
+     * most 1024; Hertz needs 16) */
     unsigned points_per_grain;
     /** half the periodic window, grains, 0 (default: 8, doubled until the
      * outer quarter of the window is below round-off, at most 256) or
@@ -80,9 +81,9 @@ typedef struct grn_solitary_options {
     unsigned max_iterations;   /**< >= 1; default 2000 */
 } grn_solitary_options;
 
-/** Defaults: Hertz, 16 points per grain, automatic window, residual 1e-14. */
+/** Defaults: Hertz, automatic grid and window, residual 1e-14. */
 #define GRN_SOLITARY_OPTIONS_INIT                                              \
-    {sizeof(grn_solitary_options), 1.5, 16u, 0u, 1e-14, 2000u}
+    {sizeof(grn_solitary_options), 1.5, 0u, 0u, 1e-14, 2000u}
 
 /** What grn_solitary_get_info() reports, dimensionless (m = k = 1, c = 1). */
 typedef struct grn_solitary_info {
@@ -124,8 +125,8 @@ typedef struct grn_solitary grn_solitary;
  * @param out receives the profile (NULL on failure); grn_solitary_destroy() it
  * @return GRN_OK; GRN_EINVAL (out NULL, an option out of its range);
  *         GRN_EVERSION (struct_size); GRN_EDOMAIN (the wave does not fit in
- *         256 grains either side, or a given half_width is too short for its
- *         tails); GRN_EUNSTABLE (the iteration did not reach the tolerance
+ *         256 grains either side or is not resolved by 1024 points per
+ *         grain, or a given half_width or points_per_grain is too small); GRN_EUNSTABLE (the iteration did not reach the tolerance
  *         within max_iterations); GRN_ENOMEM
  */
 GRN_API int grn_solitary_create(grn_solitary **out, const grn_solitary_options *opts);
