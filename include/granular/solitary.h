@@ -46,7 +46,7 @@
  * The profiles are then trigonometric interpolants: spectrally accurate at
  * any offset. The tails fall faster than exponentially (R(x + 1) ~ R(x)^p),
  * so a window of 8 grains either side holds the Hertz wave to round-off:
- * R(4) = 4.7e-9 R(0), R(5) = 1.1e-15 R(0).
+ * R(4) = 4.7e-9 R(0), R(5) = 1.0e-15 R(0).
  *
  * The profile object is immutable once made: any number of threads may
  * sample it at once.
@@ -89,7 +89,7 @@ typedef struct grn_solitary_options {
 typedef struct grn_solitary_info {
     size_t struct_size;   /**< sizeof(grn_solitary_info): set it (GRN_SOLITARY_INFO_INIT) */
     double exponent;      /**< p */
-    double peak_strain;   /**< R(0) (1.48735937434940 for Hertz) */
+    double peak_strain;   /**< R(0) (1.48735937434939 for Hertz) */
     double peak_velocity; /**< W(0) */
     /** energy of the wave on the lattice: sum over grains of W^2 / 2 plus sum
      * over contacts of R^{p+1} / (p + 1), the same at every position */
@@ -120,8 +120,8 @@ typedef struct grn_solitary grn_solitary;
 
 /**
  * Compute the profile of the exponent opts->exponent (method in the file
- * comment). Cost: a few hundred FFTs of 256 to 4096 points (about a
- * millisecond for Hertz). opts may be NULL for the defaults.
+ * comment). Cost: a few hundred FFTs of 256 to 4096 points (a
+ * few milliseconds for Hertz). opts may be NULL for the defaults.
  * @param out receives the profile (NULL on failure); grn_solitary_destroy() it
  * @return GRN_OK; GRN_EINVAL (out NULL, an option out of its range);
  *         GRN_EVERSION (struct_size); GRN_EDOMAIN (the wave does not fit in
