@@ -52,7 +52,8 @@ target_link_libraries(grn_fuzz_support PUBLIC granular_fuzz granular_flags)
 # The seed replays are tests even when the cmocka suite is not configured.
 enable_testing()
 
-set(GRN_FUZZ_TARGETS fuzz_network fuzz_sim fuzz_scene fuzz_diff fuzz_restitution fuzz_linear)
+set(GRN_FUZZ_TARGETS fuzz_network fuzz_sim fuzz_scene fuzz_diff fuzz_restitution fuzz_linear
+    fuzz_solitary)
 foreach(name IN LISTS GRN_FUZZ_TARGETS)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE grn_fuzz_support)
