@@ -5,6 +5,11 @@
  * energy fraction carried by the leading wave (docs/solitary-wave.md).
  *
  *   solitary_wave [--n N] [--vimp V] [--k K] [--dt S|auto] [--csv] [--trace FILE]
+ *                 [--launch striker|wave]
+ *
+ * --launch wave places the exact solitary wave (solitary.h) that carries the
+ * striker's energy m v_imp^2 / 2, its peak WAVE_BACK grains from grain N,
+ * moving toward grain 1, instead of striking grain N.
  *
  * --dt auto takes the step the library advises for an error of AUTO_TARGET
  * in v_max/v_imp (grn_stepsize_advise(), docs/work-precision.md).
@@ -31,6 +36,8 @@
 #define TAIL 10          /* grains beyond PROBE + TAIL are the striker's residual tail */
 #define WIDTH_LEVEL 1e-3 /* width: grains moving faster than this fraction of v_max */
 #define AUTO_TARGET 1e-6 /* --dt auto: largest error of v_max/v_imp */
+#define WAVE_BACK 6      /* --launch wave: the peak this many grains from grain N (tail 5.1) */
+#define WAVE_N_MIN (PROBE + 10 + WAVE_BACK) /* the peak starts at grain 40 or beyond */
 
 enum { LAW_HERTZ, LAW_TSUJI, LAW_KK };
 static const char *const law_names[] = {"hertz", "tsuji", "kk"};
@@ -45,6 +52,7 @@ typedef struct options {
     int law;
     double e, A;         /* --e (tsuji), --A (kk, s) */
     const char *decay;   /* --decay FILE */
+    int wave;            /* --launch wave */
 } options;
 
 #define TRACE_STRIDE 10
@@ -74,6 +82,7 @@ static void print_help(void)
 {
     printf("usage: solitary_wave [--n N] [--vimp V] [--k K] [--dt S|auto] [--csv] [--trace FILE]\n"
            "                     [--law hertz|tsuji|kk] [--e E] [--A SECONDS] [--decay FILE]\n"
+           "                     [--launch striker|wave]\n"
            "The paper's striker-launched solitary wave in a straight chain of Hertz spheres.\n"
            "\n"
            "Strikes grain N of a chain of N steel grains (d = 5.0 mm, m = 0.517 g) toward\n"
@@ -97,9 +106,12 @@ static void print_help(void)
            "  --A SECONDS    kk: the dissipative constant A, s, >= 0 (default 1e-7)\n"
            "  --decay FILE   write the wave's peak v_max/v_imp at every 10th grain from the\n"
            "                 striker as it arrives (grain, grains travelled, peak, time)\n"
+           "  --launch L     striker (default): grain N struck at V; wave: the exact solitary\n"
+           "                 wave with the striker's energy m V^2 / 2, its peak at grain N - %d\n"
+           "                 moving toward grain 1 (Hertz only, N >= %d)\n"
            "  -h, --help     print this help and exit\n"
            "\n" CLI_HELP_EXIT_STATUS,
-           PROBE + TAIL + 1, PROBE + TAIL, AUTO_TARGET, TRACE_STRIDE);
+           PROBE + TAIL + 1, PROBE + TAIL, AUTO_TARGET, TRACE_STRIDE, WAVE_BACK, WAVE_N_MIN);
 }
 
 /* One option with its value; 0, or the exit status. */
@@ -148,6 +160,12 @@ static int parse_valued(const char *opt, const char *val, options *o)
         o->A = x;
         return 0;
     }
+    if (strcmp(opt, "--launch") == 0) {
+        if (strcmp(val, "striker") != 0 && strcmp(val, "wave") != 0)
+            return cli_bad_value(PROG, opt, val, "the launch must be striker or wave");
+        o->wave = strcmp(val, "wave") == 0;
+        return 0;
+    }
     if (strcmp(opt, "--decay") == 0) {
         if (val[0] == '\0')
             return cli_bad_value(PROG, opt, val, "needs a file name");
@@ -176,7 +194,8 @@ static int parse_options(int argc, char **argv, options *o)
                   {"--law", "hertz, tsuji or kk"},
                   {"--e", "a restitution coefficient in (0, 1]"},
                   {"--A", "a time in seconds >= 0"},
-                  {"--decay", "a file name"}};
+                  {"--decay", "a file name"},
+                  {"--launch", "striker or wave"}};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (cli_is_help(a)) {
@@ -199,6 +218,12 @@ static int parse_options(int argc, char **argv, options *o)
         if (rc != 0)
             return rc;
     }
+    if (o->wave && o->law != LAW_HERTZ)
+        return cli_refuse(PROG, "--launch wave: the exact solitary wave needs --law hertz "
+                                "(a damped chain has none)");
+    if (o->wave && o->n < WAVE_N_MIN)
+        return cli_refuse(PROG, "--launch wave: --n must be at least %d (the peak starts at grain "
+                                "N - %d, beyond grain %d)", WAVE_N_MIN, WAVE_BACK, PROBE + TAIL);
     return o->dt_auto ? advised_step(o) : 0;
 }
 
@@ -254,6 +279,25 @@ static int attach_trace(const options *o, grn_network *net, grn_sim *sim, grn_pr
     return rc == GRN_OK ? 0 : fail("trace", rc, grn_sim_last_error(sim));
 }
 
+/* Start the wave: strike grain N, or place the exact wave of the striker's
+ * energy: E = m (a/T)^2 E~ (solitary.h), so a/T = v_imp / sqrt(2 E~) and
+ * v_peak = W(0) v_imp / sqrt(2 E~). */
+static int start_wave(const options *o, grn_sim *sim)
+{
+    if (!o->wave)
+        return grn_sim_strike_chain(sim, 0, o->vimp);
+    grn_solitary *w = NULL;
+    grn_solitary_info info = GRN_SOLITARY_INFO_INIT;
+    int rc = grn_solitary_create(&w, NULL);
+    if (rc == GRN_OK)
+        rc = grn_solitary_get_info(w, &info);
+    if (rc == GRN_OK)
+        rc = grn_solitary_place(w, sim, 0, (double)(o->n - WAVE_BACK), GRN_SOLITARY_TOWARD_FIRST,
+                                info.peak_velocity * o->vimp / sqrt(2.0 * info.energy));
+    grn_solitary_destroy(w);
+    return rc;
+}
+
 static int measure(const options *o, grn_network *net, grn_sim *sim, result *r)
 {
     grn_probe *probe = NULL;
@@ -263,9 +307,9 @@ static int measure(const options *o, grn_network *net, grn_sim *sim, result *r)
     grn_chain_grain(net, 0, PROBE + 5, &g35);
     grn_chain_grain(net, 0, PROBE, &g30);
     grn_chain_grain(net, 0, PROBE - 5, &g25);
-    int rc = grn_sim_strike_chain(sim, 0, o->vimp);
+    int rc = start_wave(o, sim);
     if (rc != GRN_OK)
-        return fail("strike", rc, grn_sim_last_error(sim));
+        return fail(o->wave ? "launch" : "strike", rc, grn_sim_last_error(sim));
     /* time unit tau = (m / (k sqrt(v)))^(2/5); the wave needs ~ 3 tau per grain */
     double tau = pow(GRAIN_M / (o->k * sqrt(o->vimp)), 0.4);
     double limit = 100.0 * (double)o->n * tau, t35, t30, t25, vpeak;
@@ -325,7 +369,7 @@ static int write_decay(const options *o, grn_network *net, grn_sim *sim)
     }
     int rc = grn_sim_reset(sim);
     if (rc == GRN_OK)
-        rc = grn_sim_strike_chain(sim, 0, o->vimp);
+        rc = start_wave(o, sim);
     const double tau = pow(GRAIN_M / (o->k * sqrt(o->vimp)), 0.4);
     fprintf(f, "# grain travelled_grains vmax_over_vimp t_s (%s)\n", law_names[o->law]);
     for (size_t k = o->n - DECAY_STEP; rc == GRN_OK && k >= DECAY_STEP; k -= DECAY_STEP) {
@@ -379,7 +423,7 @@ done:
 
 int main(int argc, char **argv)
 {
-    options o = {50, 1.0, GRN_PAPER_HERTZ_K, 1e-9, 0, NULL, 0, LAW_HERTZ, 0.9, 1e-7, NULL};
+    options o = {50, 1.0, GRN_PAPER_HERTZ_K, 1e-9, 0, NULL, 0, LAW_HERTZ, 0.9, 1e-7, NULL, 0};
     result r;
     const int parsed = parse_options(argc, argv, &o);
     if (parsed != 0)
@@ -396,11 +440,15 @@ int main(int argc, char **argv)
            GRAIN_D * 1e3, GRAIN_M * 1e3);
     printf("  k = %.4g N/m^1.5, v_imp = %g m/s, dt = %g s%s (velocity Verlet)\n", o.k, o.vimp, o.dt,
            o.dt_auto ? " (--dt auto)" : "");
+    if (o.wave)
+        printf("  launch: the exact solitary wave with the striker's energy, peak at grain %zu\n",
+               o.n - WAVE_BACK);
     if (o.law == LAW_TSUJI)
         printf("  damped contacts: Tsuji, restitution e = %g\n", o.e);
     else if (o.law == LAW_KK)
         printf("  damped contacts: Kuwabara-Kono, A = %g s\n", o.A);
-    printf("  v_max / v_imp at grain %d      %.6f   (paper: 0.682)\n", PROBE, r.vmax_ratio);
+    printf("  v_max / v_imp at grain %d      %.6f   %s\n", PROBE, r.vmax_ratio,
+           o.wave ? "(the exact wave of energy m v_imp^2 / 2)" : "(paper: 0.682)");
     printf("  peak reaches grain %d at       %.6f us\n", PROBE, r.t30 * 1e6);
     printf("  wave speed (grains 35 -> 25)   %.3f m/s\n", r.speed);
     printf("  width, speed > 1e-3 v_max      %.0f d        (paper: 11 d, grains 25-35, the ones at rest "

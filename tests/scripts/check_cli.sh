@@ -220,6 +220,15 @@ refused solitary_wave --trace
 says "--trace needs a value" "file name"
 failed solitary_wave --dt 1e-5
 says "unstable at step"
+refused solitary_wave --launch cannon
+says "--launch 'cannon'" "striker or wave"
+refused solitary_wave --launch wave --n 45
+says "--n must be at least 46"
+refused solitary_wave --launch wave --law tsuji
+says "needs --law hertz"
+run 0 solitary_wave --launch wave --csv
+grep -Eq '^50,1,158000000000,.*,0\.6838[0-9]*,.*,5,1\.000000000,' "$out" ||
+    die "solitary_wave --launch wave: not the exact wave of the striker's energy: $(tail -1 "$out")"
 run 0 solitary_wave
 grep -Eq '^  width, speed > 1e-3 v_max +5 d +\(paper: 11 d, grains 25-35, the ones at rest on either side\)$' \
     "$out" || die "solitary_wave: the width line does not say what each width measures: $(grep width "$out")"
