@@ -698,6 +698,37 @@ static void test_launch_on_an_unstable_simulation(void **state)
     grn_network_destroy(net);
 }
 
+/* The chains of the paper's Y (grain 1 of each touches the junction grain,
+ * at 30 degrees TBC1 also touches BBC1): each accepts the launch toward the
+ * junction, which stays at rest, and the energy placed is the wave's,
+ * k a^{5/2} times the dimensionless energy, to round-off. */
+static void test_launch_on_the_chains_of_a_y(void **state)
+{
+    (void)state;
+    const double angles[] = {60.0, 30.0};
+    for (size_t a = 0; a < 2; a++) {
+        grn_yjunction_layout layout = GRN_YJUNCTION_LAYOUT_INIT;
+        grn_network *net = tu_paper_y(angles[a], &layout);
+        grn_sim *sim = tu_sim(net, 1e-9, GRN_MODEL_AXIAL);
+        grn_solitary *w = make_profile(1.5, 0);
+        grn_solitary_info in = info_of(w);
+        double sa;
+        assert_ok(grn_solitary_scale(w, layout.mass[0], layout.law.params[0], 0.7, &sa, NULL));
+        for (size_t c = 0; c < GRN_YJUNCTION_CHAINS; c++) {
+            assert_ok(grn_sim_reset(sim));
+            assert_ok(grn_solitary_place(w, sim, layout.chain[c], 25.5, GRN_SOLITARY_TOWARD_FIRST, 0.7));
+            double v[2], kin, pot;
+            assert_ok(grn_sim_velocity(sim, layout.junction, v));
+            assert_true(v[0] == 0.0 && v[1] == 0.0);
+            assert_ok(grn_probe_energy(sim, &kin, &pot));
+            assert_rel(kin + pot, layout.law.params[0] * pow(sa, 2.5) * in.energy, 1e-13);
+        }
+        grn_solitary_destroy(w);
+        grn_sim_destroy(sim);
+        grn_network_destroy(net);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -717,6 +748,7 @@ int main(void)
         cmocka_unit_test(test_launch_with_a_power_law),
         cmocka_unit_test(test_failed_launch_leaves_the_chain_as_it_was),
         cmocka_unit_test(test_launch_on_an_unstable_simulation),
+        cmocka_unit_test(test_launch_on_the_chains_of_a_y),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
