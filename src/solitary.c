@@ -689,7 +689,8 @@ int grn_solitary_place(const grn_solitary *w, grn_sim *sim, size_t chain, double
         return rc;
     double a, T;
     rc = grn_solitary_scale(w, c.mass, c.k, v_peak, &a, &T);
-    if (rc != GRN_OK || !isfinite(a * w->energy) || !isfinite(a / T))
+    /* the wave's energy k a^{p+1} E~ must be a finite number of joules */
+    if (rc != GRN_OK || !isfinite(c.k * pow(a, c.p + 1.0) * w->energy) || !isfinite(a / T))
         return grn_sim_set_error(sim, GRN_EDOMAIN,
                                  "launch: a wave of peak speed %g m/s on grains of %g kg with k = %g "
                                  "has a scale out of the range of doubles",

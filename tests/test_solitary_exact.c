@@ -621,6 +621,18 @@ static void test_launch_refuses_other_laws_and_side_contacts(void **state)
     assert_refused(&law, 0, "p = 2");
     law = hertz();
     assert_refused(&law, 1, "from outside the chain");
+    size_t chain;
+    grn_network *one = chain_net(1, &law, 0, &chain), *net = chain_net(30, &law, 0, &chain);
+    grn_sim *sim_one = tu_sim(one, 1e-9, GRN_MODEL_AXIAL), *sim = tu_sim(net, 1e-9, GRN_MODEL_AXIAL);
+    assert_status(grn_solitary_launch(sim_one, chain, 1.0, GRN_SOLITARY_TOWARD_LAST, 1.0), GRN_EINVAL);
+    assert_non_null(strstr(grn_sim_last_error(sim_one), "has 1 grain"));
+    /* a wave whose energy k a^{5/2} E overflows (a = 1e234 m) */
+    assert_status(grn_solitary_launch(sim, chain, 15.0, GRN_SOLITARY_TOWARD_LAST, 1e300), GRN_EDOMAIN);
+    assert_non_null(strstr(grn_sim_last_error(sim), "out of the range of doubles"));
+    grn_sim_destroy(sim_one);
+    grn_sim_destroy(sim);
+    grn_network_destroy(one);
+    grn_network_destroy(net);
 }
 
 /* A power law with p = 2 launches through grn_solitary_launch() (its own

@@ -203,7 +203,7 @@ GRN_API int grn_solitary_speed(const grn_solitary *w, double mass, double k, dou
  * @return GRN_OK; GRN_EINVAL (NULL w or sim, center not finite, a bad
  *         direction, v_peak not finite and > 0, a chain that breaks a rule
  *         above); GRN_ERANGE (no such chain); GRN_EDOMAIN (the tails do
- *         not fit, or the wave's scale overflows); GRN_ESTATE (the
+ *         not fit, or the wave's scale or energy overflows); GRN_ESTATE (the
  *         simulation is unstable); GRN_ENOMEM. On failure the chain's
  *         grains keep their displacements and velocities.
  */
