@@ -198,7 +198,7 @@ int grn_probe_trace_clear(grn_probe *p)
 static double contact_overlap(const grn_sim *s, size_t c)
 {
     double z;
-    return grn_sim_contact(s, c, NULL, NULL, &z) == GRN_OK ? z : NAN;
+    return grn_sim_contact_overlap(s, c, &z) == GRN_OK ? z : NAN;
 }
 
 static int grow_events(grn_probe *p)

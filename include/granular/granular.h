@@ -34,5 +34,6 @@
 #include "granular/spectrum.h"
 #include "granular/linchain.h"
 #include "granular/equilibrium.h"
+#include "granular/solitary.h"
 
 #endif

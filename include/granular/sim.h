@@ -155,6 +155,18 @@ GRN_API int grn_sim_chain_count(const grn_sim *sim, size_t *count);
 GRN_API int grn_sim_chain(const grn_sim *sim, size_t chain, size_t *first, size_t *n,
                           double axis[2]);
 
+/** Number of contacts the simulation copied (the network's, in its order). */
+GRN_API int grn_sim_contact_count(const grn_sim *sim, size_t *count);
+
+/**
+ * Contact c of the simulation: its grains i and j and its law, as
+ * grn_network_contact() reports them for the network it was created from
+ * (same index). Any output may be NULL.
+ * @return GRN_OK, GRN_EINVAL (sim NULL) or GRN_ERANGE (no such contact)
+ */
+GRN_API int grn_sim_contact(const grn_sim *sim, size_t c, size_t *i, size_t *j,
+                            grn_force_law *law);
+
 /** Back to rest: zero displacements and velocities, t = 0, errors cleared. */
 GRN_API int grn_sim_reset(grn_sim *sim);
 
@@ -263,19 +275,15 @@ GRN_API int grn_sim_add_observer(grn_sim *sim, const grn_observer *observer, siz
  */
 GRN_API int grn_sim_remove_observer(grn_sim *sim, size_t id);
 
-/** Number of contacts of the simulation. */
-GRN_API int grn_sim_contact_count(const grn_sim *sim, size_t *count);
-
 /**
- * Contact c: its grains i, j (as the network declared them) and its
- * overlap z (m) in the current state, as the force law sees it (positive:
- * closed, the grains press on each other; negative: a gap). In the planar
- * model z = r_i + r_j - |x_j - x_i| (a wall: the sphere's distance to the
- * plane); in the axial model the linearised overlap along the rest normal
- * (docs/physics.md). Any output may be NULL.
+ * Contact c's overlap z (m) in the current state, as the force law sees it
+ * (positive: closed, the grains press on each other; negative: a gap). In
+ * the planar model z = r_i + r_j - |x_j - x_i| (a wall: the sphere's
+ * distance to the plane); in the axial model the linearised overlap along
+ * the rest normal (docs/physics.md).
  * @return GRN_OK, GRN_EINVAL, GRN_ERANGE or GRN_EUNSTABLE (not finite)
  */
-GRN_API int grn_sim_contact(const grn_sim *sim, size_t c, size_t *i, size_t *j, double *z);
+GRN_API int grn_sim_contact_overlap(const grn_sim *sim, size_t c, double *z);
 
 /**
  * A borrowed, read-only view of the integrated state: n_dof displacements
@@ -301,7 +309,7 @@ typedef enum grn_event_kind {
     /** grain `index`'s speed passes a maximum above `level` m/s: d|v|/dt
      *  goes from positive to negative */
     GRN_EVENT_SPEED_MAX = 0,
-    /** contact `index` closes: its overlap (grn_sim_contact()) rises
+    /** contact `index` closes: its overlap (grn_sim_contact_overlap()) rises
      *  through 0 */
     GRN_EVENT_CONTACT_CLOSES = 1,
     /** contact `index` opens: its overlap falls through 0 */
