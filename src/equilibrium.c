@@ -615,13 +615,14 @@ int grn_equilibrium_start(grn_sim *sim, const grn_network *net, const grn_equili
         rc = grn_sim_model(sim, &model);
     if (rc != GRN_OK)
         return rc;
-    rc = check_options(o, n_net, &rep);
-    if (rc != GRN_OK)
-        return grn_sim_set_error(sim, rc, "%s", rep.message);
+    /* the sizes first: the options' force array is read for the network's grains */
     if (n_net != n_sim || model != o->model)
         return grn_sim_set_error(sim, GRN_EINVAL,
                                  "the network (%zu grains) and the options' model do not match the "
                                  "simulation (%zu grains)", n_net, n_sim);
+    rc = check_options(o, n_net, &rep);
+    if (rc != GRN_OK)
+        return grn_sim_set_error(sim, rc, "%s", rep.message);
     rc = grn_sim_reset(sim);
     for (size_t g = 0; rc == GRN_OK && g < n_net; g++) {
         grn_grain_kind kind;
