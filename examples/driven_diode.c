@@ -229,27 +229,6 @@ static int build_network(const options *o, const scene *s, int reverse, grn_netw
     return rc;
 }
 
-typedef struct ramp {
-    double a, omega, t_ramp;
-} ramp;
-
-static int ramped_sine(void *ctx, double t, double *u, double *v, double *acc)
-{
-    const ramp *r = ctx;
-    double s = 1.0, ds = 0.0, dds = 0.0;
-    if (t < r->t_ramp) {
-        const double w = PI / (2.0 * r->t_ramp), th = w * t;
-        s = sin(th) * sin(th);
-        ds = w * sin(2.0 * th);
-        dds = 2.0 * w * w * cos(2.0 * th);
-    }
-    const double sn = sin(r->omega * t), cs = cos(r->omega * t), w = r->omega;
-    *u = r->a * s * sn;
-    *v = r->a * (ds * sn + s * w * cs);
-    *acc = r->a * (dds * sn + 2.0 * ds * w * cs - s * w * w * sn);
-    return GRN_OK;
-}
-
 /* The static state: the layout is the equilibrium (the solver must find
  * u = 0 to round-off), then the simulation starts from it. */
 static int start_static(const options *o, grn_network *net, grn_sim *sim)
@@ -318,11 +297,11 @@ static int run_one(const options *o, const scene *s, int reverse, double a, tran
         rc = grn_sim_create(&sim, net, &so);
     if (rc == GRN_OK)
         rc = start_static(o, net, sim);
-    ramp r = {a * s->delta0, s->omega, RAMP_PERIODS * period};
+    /* a sin(omega t), its amplitude ramped up as sin^2(pi t / (2 T_r)) */
     grn_drive d = GRN_DRIVE_INIT;
-    d.kind = GRN_DRIVE_CALLBACK;
-    d.motion = ramped_sine;
-    d.ctx = &r;
+    d.amplitude = a * s->delta0;
+    d.omega = s->omega;
+    d.ramp = RAMP_PERIODS * period;
     if (rc == GRN_OK)
         rc = grn_sim_drive(sim, 0, &d);
     const double t0 = (RAMP_PERIODS + SETTLE_PERIODS) * period;

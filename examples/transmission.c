@@ -224,27 +224,6 @@ static int solve_linear(const options *o, const scene *s, double *amp, double *p
 
 /* The drive of the run: a sin(omega t) with the envelope
  * s(t) = sin^2(pi t / (2 T_r)) for t < T_r, 1 after. */
-typedef struct ramp {
-    double a, omega, t_ramp;
-} ramp;
-
-static int ramped_sine(void *ctx, double t, double *u, double *v, double *acc)
-{
-    const ramp *r = ctx;
-    double s = 1.0, ds = 0.0, dds = 0.0;
-    if (t < r->t_ramp) {
-        const double w = PI / (2.0 * r->t_ramp), th = w * t;
-        s = sin(th) * sin(th);
-        ds = w * sin(2.0 * th);
-        dds = 2.0 * w * w * cos(2.0 * th);
-    }
-    const double sn = sin(r->omega * t), cs = cos(r->omega * t), w = r->omega;
-    *u = r->a * s * sn;
-    *v = r->a * (ds * sn + s * w * cs);
-    *acc = r->a * (dds * sn + 2.0 * ds * w * cs - s * w * w * sn);
-    return GRN_OK;
-}
-
 /* The Hertz chain: grains 0..N touching along x, grain 0 fixed. */
 static int build_network(const options *o, grn_network **out)
 {
@@ -361,7 +340,7 @@ static int run_time(const options *o, const scene *s, double *amp, double *phase
         return GRN_EDOMAIN;
     }
     const size_t count = (size_t)fit_periods * SAMPLES_PER_PERIOD + 1, n = o->n + 1;
-    ramp r = {s->a, s->omega, ramp_periods * period};
+    const double t_ramp = ramp_periods * period;
     grn_network *net = NULL;
     grn_sim *sim = NULL;
     double *t = malloc(count * sizeof *t), *x = malloc(n * count * sizeof *x);
@@ -373,14 +352,15 @@ static int run_time(const options *o, const scene *s, double *amp, double *phase
         rc = grn_sim_create(&sim, net, &so);
     if (rc == GRN_OK)
         rc = load_chain(o, net, sim);
+    /* a sin(omega t), its amplitude ramped up as sin^2(pi t / (2 T_r)) */
     grn_drive drive = GRN_DRIVE_INIT;
-    drive.kind = GRN_DRIVE_CALLBACK;
-    drive.motion = ramped_sine;
-    drive.ctx = &r;
+    drive.amplitude = s->a;
+    drive.omega = s->omega;
+    drive.ramp = t_ramp;
     if (rc == GRN_OK)
         rc = grn_sim_drive(sim, 0, &drive);
     if (rc == GRN_OK)
-        rc = sample_run(o, s, sim, r.t_ramp, dt_sample, count, t, x);
+        rc = sample_run(o, s, sim, t_ramp, dt_sample, count, t, x);
     for (size_t i = 0; rc == GRN_OK && i < n; i++) {
         double c_amp, c_phase;
         rc = grn_spectrum_dft(count, t, x + i * count, GRN_SPECTRUM_HANN, 1, &s->omega, &c_amp,

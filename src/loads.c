@@ -1,4 +1,5 @@
 /* Loads and drivers (see loads.h). */
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,9 +91,17 @@ static int motion(const grn_drive *d, double t, double *u, double *v, double *a)
     switch (d->kind) {
     case GRN_DRIVE_HARMONIC: {
         const double arg = d->omega * t + d->phase;
-        *u = d->amplitude * sin(arg);
-        *v = d->amplitude * d->omega * cos(arg);
-        *a = -d->omega * d->omega * *u;
+        const double sn = sin(arg), cs = cos(arg), w = d->omega;
+        double e = 1.0, de = 0.0, dde = 0.0; /* the ramp's envelope and its derivatives */
+        if (d->ramp > 0.0 && t < d->ramp) {
+            const double k = pi / (2.0 * d->ramp), th = t > 0.0 ? k * t : 0.0;
+            e = sin(th) * sin(th);
+            de = k * sin(2.0 * th);
+            dde = 2.0 * k * k * cos(2.0 * th);
+        }
+        *u = d->amplitude * e * sn;
+        *v = d->amplitude * (de * sn + e * w * cs);
+        *a = d->amplitude * (dde * sn + 2.0 * de * w * cs - e * w * w * sn);
         return GRN_OK;
     }
     case GRN_DRIVE_HALF_SINE: {
@@ -109,16 +118,29 @@ static int motion(const grn_drive *d, double t, double *u, double *v, double *a)
     return GRN_EINVAL;
 }
 
+/* The drive as this version reads it: one of the earlier size (before
+ * `ramp`) has no ramp. GRN_OK or GRN_EVERSION. */
+static int read_drive(grn_sim *s, const grn_drive *given, grn_drive *d)
+{
+    const size_t first = offsetof(grn_drive, ramp);
+    if (given->struct_size != sizeof(grn_drive) && given->struct_size != first)
+        return grn__fail(s->err, GRN_EVERSION, "grn_drive size %zu, expected %zu",
+                         given->struct_size, sizeof(grn_drive));
+    memset(d, 0, sizeof *d);
+    memcpy(d, given, given->struct_size);
+    d->struct_size = sizeof *d;
+    return GRN_OK;
+}
+
 static int check_drive(grn_sim *s, const grn_drive *d)
 {
-    if (d->struct_size != sizeof(grn_drive))
-        return grn__fail(s->err, GRN_EVERSION, "grn_drive size %zu, expected %zu", d->struct_size,
-                         sizeof(grn_drive));
     switch (d->kind) {
     case GRN_DRIVE_HARMONIC:
-        if (!isfinite(d->amplitude) || !isfinite(d->phase) || !isfinite(d->omega) || d->omega < 0.0)
+        if (!isfinite(d->amplitude) || !isfinite(d->phase) || !isfinite(d->omega) ||
+            d->omega < 0.0 || !isfinite(d->ramp) || d->ramp < 0.0)
             return grn__fail(s->err, GRN_EINVAL,
-                             "a harmonic drive needs a finite amplitude and phase and omega >= 0");
+                             "a harmonic drive needs a finite amplitude and phase, omega >= 0 and "
+                             "a ramp >= 0");
         return GRN_OK;
     case GRN_DRIVE_HALF_SINE:
         if (!isfinite(d->amplitude) || !grn__positive(d->duration) || !isfinite(d->start))
@@ -184,10 +206,12 @@ int grn__loads_set_drive(grn_sim *s, size_t body, const grn_drive *d)
         rebuild(s);
         return GRN_OK;
     }
-    int rc = check_drive(s, d);
-    grn__drive entry = {body, *d, {0.0, 0.0}, 0.0, 0.0};
+    grn__drive entry = {body, GRN_DRIVE_INIT, {0.0, 0.0}, 0.0, 0.0};
+    int rc = read_drive(s, d, &entry.spec);
     if (rc == GRN_OK)
-        rc = drive_components(s, body, d, entry.comp);
+        rc = check_drive(s, &entry.spec);
+    if (rc == GRN_OK)
+        rc = drive_components(s, body, &entry.spec, entry.comp);
     if (rc != GRN_OK)
         return rc;
     if (at != SIZE_MAX) {

@@ -1617,6 +1617,10 @@ static int valid_sim(fixture *fx)
     X(M, drive_kind, "grn_sim_drive: kind 7", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.kind = (grn_drive_kind)7)) \
     X(M, drive_amp_nan, "grn_sim_drive: harmonic amplitude NaN", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.amplitude = NAN)) \
     X(M, drive_omega_neg, "grn_sim_drive: harmonic omega -1", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.omega = -1.0)) \
+    X(M, drive_ramp_neg, "grn_sim_drive: harmonic ramp -1 s", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.ramp = -1.0)) \
+    X(M, drive_ramp_nan, "grn_sim_drive: harmonic ramp NaN", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.ramp = NAN)) \
+    X(M, drive_size_between, "grn_sim_drive: struct_size between the two versions", GRN_EVERSION, ERR_NONE, \
+      DRIVE_WITH(d.struct_size = offsetof(grn_drive, ramp) + 1)) \
     X(M, drive_phase_inf, "grn_sim_drive: harmonic phase +inf", GRN_EINVAL, ERR_NONE, DRIVE_WITH(d.phase = INFINITY)) \
     X(M, drive_duration_zero, "grn_sim_drive: half-sine duration 0", GRN_EINVAL, ERR_NONE, \
       DRIVE_WITH(d.kind = GRN_DRIVE_HALF_SINE; d.duration = 0.0)) \

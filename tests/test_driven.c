@@ -44,28 +44,6 @@
 #define RAMP_PERIODS 150.0
 #define FIT_PERIODS 300
 
-typedef struct ramp {
-    double a, omega, t_ramp;
-} ramp;
-
-/* a s(t) sin(omega t), s = sin^2(pi t / (2 T_r)) up to T_r, then 1. */
-static int ramped_sine(void *ctx, double t, double *u, double *v, double *acc)
-{
-    const ramp *r = ctx;
-    double s = 1.0, ds = 0.0, dds = 0.0;
-    if (t < r->t_ramp) {
-        const double w = PI / (2.0 * r->t_ramp), th = w * t;
-        s = sin(th) * sin(th);
-        ds = w * sin(2.0 * th);
-        dds = 2.0 * w * w * cos(2.0 * th);
-    }
-    const double sn = sin(r->omega * t), cs = cos(r->omega * t), w = r->omega;
-    *u = r->a * s * sn;
-    *v = r->a * (ds * sn + s * w * cs);
-    *acc = r->a * (dds * sn + 2.0 * ds * w * cs - s * w * w * sn);
-    return GRN_OK;
-}
-
 static grn_network *chain_network(void)
 {
     grn_network *net = NULL;
@@ -101,18 +79,18 @@ static void driven_response(double omega, double a, double *re, double *im)
     grn_sim *sim = NULL;
     assert_int_equal(grn_sim_create(&sim, net, &so), GRN_OK);
     assert_int_equal(grn_equilibrium_start(sim, net, &eo, u), GRN_OK);
-    ramp r = {a, omega, RAMP_PERIODS * period};
+    /* a s(t) sin(omega t), s = sin^2(pi t / (2 T_r)) up to T_r, then 1 */
     grn_drive d = GRN_DRIVE_INIT;
-    d.kind = GRN_DRIVE_CALLBACK;
-    d.motion = ramped_sine;
-    d.ctx = &r;
+    d.amplitude = a;
+    d.omega = omega;
+    d.ramp = RAMP_PERIODS * period;
     assert_int_equal(grn_sim_drive(sim, 0, &d), GRN_OK);
     const size_t count = (size_t)FIT_PERIODS * SAMPLES_PER_PERIOD + 1;
     double *t = malloc(count * sizeof *t), *x = malloc((N + 1) * count * sizeof *x);
     assert_non_null(t);
     assert_non_null(x);
     for (size_t j = 0; j < count; j++) {
-        t[j] = r.t_ramp + (double)j * dt_sample;
+        t[j] = d.ramp + (double)j * dt_sample;
         assert_int_equal(grn_sim_advance_to(sim, t[j]), GRN_OK);
         for (size_t i = 0; i <= N; i++) {
             double ui[2];

@@ -189,7 +189,7 @@ static double driven_closure(double dt, double *u_err)
  * run at dt/8 fall by at least 8 per halving (2^3). The drive's
  * acceleration u'' enters rk4's stages; without it the wall moved at
  * constant speed within a step and the order fell to two. */
-static double pressed_against_driven_wall(double dt)
+static double pressed_against_driven_wall(double dt, double ramp)
 {
     const double x[2] = {1.0, 0.0};
     wall_scene w = wall_and_ball(x, 0);
@@ -203,6 +203,7 @@ static double pressed_against_driven_wall(double dt)
     grn_drive d = GRN_DRIVE_INIT;
     d.amplitude = 2e-8;
     d.omega = 2.0 * 3.14159265358979323846 * 1e5;
+    d.ramp = ramp;
     assert_ok(grn_sim_drive(sim, w.wall, &d));
     assert_ok(grn_sim_advance_to(sim, 2e-5));
     double u[2];
@@ -212,16 +213,65 @@ static double pressed_against_driven_wall(double dt)
     return u[0];
 }
 
+/* The same with the drive ramped up over 1.5e-5 s: the envelope's u' and
+ * u'' enter the stages too (a ramp without them would fall to order two). */
 static void test_driven_wall_keeps_the_method_order(void **state)
 {
     (void)state;
-    const double dt = 2e-8, ref = pressed_against_driven_wall(dt / 8.0);
-    const double e1 = fabs(pressed_against_driven_wall(dt) - ref);
-    const double e2 = fabs(pressed_against_driven_wall(dt / 2.0) - ref);
-    print_message("pressed grain, driven wall, rk4: differences %.3e, %.3e (ratio %.1f)\n", e1, e2,
-                  e1 / e2);
-    assert_true(e2 > 0.0);
-    assert_true(e1 >= 8.0 * e2);
+    const double ramps[2] = {0.0, 1.5e-5};
+    for (int k = 0; k < 2; k++) {
+        const double dt = 2e-8, ref = pressed_against_driven_wall(dt / 8.0, ramps[k]);
+        const double e1 = fabs(pressed_against_driven_wall(dt, ramps[k]) - ref);
+        const double e2 = fabs(pressed_against_driven_wall(dt / 2.0, ramps[k]) - ref);
+        print_message("pressed grain, driven wall (ramp %g s), rk4: differences %.3e, %.3e "
+                      "(ratio %.1f)\n",
+                      ramps[k], e1, e2, e1 / e2);
+        assert_true(e2 > 0.0);
+        assert_true(e1 >= 8.0 * e2);
+    }
+}
+
+/* A ramped harmonic drive: the wall's displacement and velocity are the
+ * envelope sin^2(pi t / (2 T)) times the sine and its derivative, exactly
+ * after every step, and the full sine after T; a grn_drive of the earlier
+ * size (without the ramp) is read as unramped. */
+static void test_ramped_drive_follows_its_envelope(void **state)
+{
+    (void)state;
+    const double x[2] = {1.0, 0.0}, pi = 3.14159265358979323846;
+    wall_scene w = wall_and_ball(x, 0);
+    grn_sim *sim = NULL;
+    assert_ok(grn_sim_create(&sim, w.net, NULL));
+    grn_drive d = GRN_DRIVE_INIT;
+    d.amplitude = 1e-7;
+    d.omega = 2.0 * pi * 1e5;
+    d.ramp = 4e-5;
+    assert_ok(grn_sim_drive(sim, w.wall, &d));
+    double err_u = 0.0, err_v = 0.0;
+    for (int k = 1; k <= 60; k++) {
+        assert_ok(grn_sim_advance_to(sim, k * 1e-6));
+        double u[2], v[2], t;
+        assert_ok(grn_sim_displacement(sim, w.wall, u));
+        assert_ok(grn_sim_velocity(sim, w.wall, v));
+        assert_ok(grn_sim_time(sim, &t));
+        const double q = pi / (2.0 * d.ramp), e = t < d.ramp ? sin(q * t) * sin(q * t) : 1.0;
+        const double de = t < d.ramp ? q * sin(2.0 * q * t) : 0.0;
+        const double sn = sin(d.omega * t), cs = cos(d.omega * t);
+        err_u = fmax(err_u, fabs(u[0] - d.amplitude * e * sn));
+        err_v = fmax(err_v, fabs(v[0] - d.amplitude * (de * sn + e * d.omega * cs)));
+    }
+    print_message("ramped drive: |u - e(t) a sin| %.3e m, |v - (e a sin)'| %.3e m/s\n", err_u, err_v);
+    assert_below(err_u, 16.0 * DBL_EPSILON * d.amplitude);
+    assert_below(err_v, 16.0 * DBL_EPSILON * d.amplitude * d.omega);
+    /* the earlier layout: everything up to the ramp */
+    grn_drive old = GRN_DRIVE_INIT;
+    old.struct_size = offsetof(grn_drive, ramp);
+    old.amplitude = 1e-7;
+    old.omega = d.omega;
+    old.ramp = NAN; /* beyond the earlier size: never read */
+    assert_ok(grn_sim_drive(sim, w.wall, &old));
+    grn_sim_destroy(sim);
+    grn_network_destroy(w.net);
 }
 
 static void test_driven_wall_follows_its_motion(void **state)
@@ -504,6 +554,7 @@ int main(void)
         cmocka_unit_test(test_fixed_grains_and_walls_refuse_being_moved),
         cmocka_unit_test(test_driven_wall_follows_its_motion),
         cmocka_unit_test(test_driven_wall_keeps_the_method_order),
+        cmocka_unit_test(test_ramped_drive_follows_its_envelope),
         cmocka_unit_test(test_loaded_chain_settles_into_static_equilibrium),
         cmocka_unit_test(test_energy_error_of_a_load_from_rest),
         cmocka_unit_test(test_column_between_walls_settles_under_gravity),

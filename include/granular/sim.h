@@ -443,11 +443,17 @@ typedef struct grn_drive {
      * a wall's normal. A body that moves along an axis (axial model) can
      * only follow its axis. */
     double direction[2];
+    /** s, finite and >= 0 (harmonic): the amplitude rises smoothly from 0
+     * as sin^2(pi t / (2 ramp)) over 0 <= t < ramp (an actuator switched on
+     * without a jolt: u, u' and u'' start from 0), then stays; 0: none.
+     * Added after the first version: a grn_drive of the earlier size
+     * (without it) is read as ramp = 0. */
+    double ramp;
 } grn_drive;
 
 /** Defaults: a harmonic drive of zero amplitude along the body's axis. */
 #define GRN_DRIVE_INIT                                                         \
-    {sizeof(grn_drive), GRN_DRIVE_HARMONIC, 0.0, 0.0, 0.0, 1.0, 0.0, NULL, NULL, {0.0, 0.0}}
+    {sizeof(grn_drive), GRN_DRIVE_HARMONIC, 0.0, 0.0, 0.0, 1.0, 0.0, NULL, NULL, {0.0, 0.0}, 0.0}
 
 /**
  * Move a fixed grain or a wall with a prescribed motion (a piezo actuator, a
