@@ -55,6 +55,7 @@
 #define EXIT_FLAGGED 3       /* the table is printed, but a row is flagged */
 #define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
 #define CONVERGED_N_MAX 25600 /* converged: longest chain the growth goes to */
+#define CONVERGED_N_IN_MAX 800 /* converged: longest incident chain (its wave crosses it first) */
 #define GROWTH 4             /* converged: how much longer a spoiled run's chains get */
 
 enum { DIR_PLUS = 1, DIR_MINUS = 2, DIR_SINGLE = 4 };
@@ -1068,9 +1069,12 @@ static int converged_row(const args *a, row *w)
         if (status != 0 || w->settled)
             return status;
         const int far = (w->reasons & GRN_TRANSMISSION_FAR_END) != 0;
-        const int tail = (w->reasons & GRN_TRANSMISSION_TAIL) != 0;
+        /* behind a damped wave grains keep drifting toward the junction: a
+         * longer incident chain does not remove that "tail", so only a
+         * Hertz chain's striker tail is moved further back */
+        const int tail = (w->reasons & GRN_TRANSMISSION_TAIL) != 0 && a->law == LAW_HERTZ;
         if ((!far && !tail) || (far && GROWTH * n_out > CONVERGED_N_MAX) ||
-            (tail && GROWTH * n_in > CONVERGED_N_MAX))
+            (tail && GROWTH * n_in > CONVERGED_N_IN_MAX))
             return 0;
         n_out = far ? GROWTH * n_out : n_out;
         n_in = tail ? GROWTH * n_in : n_in;
