@@ -1,8 +1,8 @@
 # Figs 2-4 of the paper: velocities of TBC 15, BBC 15 and MC 15 against time
 # at one branch angle, (a) direction "+" and (b) direction "-". Run by
 # docs/make_figures.sh; by hand:
-#   ydiode --alpha 30 --direction plus  --trace plus.dat
-#   ydiode --alpha 30 --direction minus --trace minus.dat
+#   ydiode --protocol paper --alpha 30 --direction plus  --trace plus.dat
+#   ydiode --protocol paper --alpha 30 --direction minus --trace minus.dat
 #   gnuplot -e "plus='plus.dat'; minus='minus.dat'; alpha=30; out='fig2_alpha30.svg'" \
 #           docs/validation_fig24.gp
 # Time is counted from t0 (grain 30 of the incident chain at its first velocity

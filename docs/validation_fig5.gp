@@ -2,8 +2,8 @@
 # time, (a) direction "+" and (b) direction "-", each with a strip that shows
 # when the gaps between neighbours are open (from the gap events ydiode writes
 # as comment lines). Run by docs/make_figures.sh; by hand:
-#   ydiode --alpha 30 --direction plus  --junction-trace jplus.dat
-#   ydiode --alpha 30 --direction minus --junction-trace jminus.dat
+#   ydiode --protocol paper --alpha 30 --direction plus  --junction-trace jplus.dat
+#   ydiode --protocol paper --alpha 30 --direction minus --junction-trace jminus.dat
 #   gnuplot -e "plus='jplus.dat'; minus='jminus.dat'; alpha=30; out='fig5.svg'" \
 #           docs/validation_fig5.gp
 # Displacements of chain grains are signed along the wave's travel in their

@@ -5,8 +5,8 @@
 # (simulation: solid lines, theory: dashed lines), with the difference
 # simulation - theory of gamma_T in a panel of its own. Run by docs/make_figures.sh;
 # by hand:
-#   ydiode --csv > gamma.csv
-#   ydiode > gamma_table.txt        (optional: its '*' marks unsettled runs)
+#   ydiode --protocol paper --csv > gamma.csv
+#   ydiode --protocol paper > gamma_table.txt   (optional: its '*' marks unsettled runs)
 #   gnuplot -e "data='gamma.csv'; table='gamma_table.txt'; out='fig6.svg'" docs/validation_fig6.gp
 if (!exists("data"))  data  = 'gamma.csv'
 if (!exists("table")) table = ''
