@@ -33,5 +33,7 @@
 #include "granular/bands.h"
 #include "granular/spectrum.h"
 #include "granular/linchain.h"
+#include "granular/equilibrium.h"
+#include "granular/solitary.h"
 
 #endif

@@ -86,7 +86,7 @@ says()
 }
 
 programs="ydiode solitary_wave quasiparticle_table work_precision bench_chain bench_sleep restitution"
-programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer"
+programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission driven_diode"
 for program in $programs; do
     [ -x "$(path "$program")" ] || die "$program was not built"
     help "$program"
@@ -126,6 +126,52 @@ run 0 restitution --law tsuji --e 0.8 --csv
     die "restitution --csv: header $(head -n 1 "$out")"
 awk -F, 'NR == 2 { e = $3 + 0; if (e < 0.79999 || e > 0.80001) exit 1 }' "$out" ||
     die "restitution --law tsuji --e 0.8: e $(sed -n 2p "$out" | cut -d, -f3)"
+
+# ---- spectrum, transmission -------------------------------------------------------
+refused spectrum --n 0
+says "--n '0'" "whole number from 1 to 1e5"
+refused spectrum --F0 -1
+says "--F0 '-1'" "newtons > 0"
+refused spectrum --mass-ratio 0
+says "--mass-ratio '0'" "> 0"
+refused spectrum --nu 0.5
+says "--nu '0.5'" "(-1, 0.5)"
+refused spectrum --d
+says "--d needs a value"
+run 0 spectrum --csv --n 5
+[ "$(head -n 1 "$out")" = "mode,omega_rad_s" ] || die "spectrum --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 6 ] || die "spectrum --csv --n 5: not one row per mode"
+sort -t, -k2,2g -c <(tail -n +2 "$out") || die "spectrum --csv: modes not in increasing frequency"
+refused transmission --method fem
+says "--method 'fem'" "linear or time"
+refused transmission --omega-ratio 0
+says "--omega-ratio '0'" "> 0"
+refused transmission --amplitude nan
+says "--amplitude 'nan'" "> 0"
+refused transmission --n 1.5
+says "--n '1.5'" "whole number"
+run 0 transmission --csv --n 10 --omega-ratio 1.5
+[ "$(head -n 1 "$out")" = "grain,amplitude_m,phase_rad" ] || die "transmission --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 12 ] || die "transmission --csv --n 10: not one row per grain 0..10"
+run 0 transmission --csv --n 10 --omega-ratio 1.5 --method time
+[ "$(wc -l <"$out")" -eq 12 ] || die "transmission --method time --csv: not one row per grain"
+failed transmission --n 2 --omega-ratio 0.30901699437494745 --method time
+says "from a mode of the chain" "--method linear answers"
+
+refused driven_diode --defect-ratio 1
+says "--defect-ratio '1'" "(0, 1)"
+refused driven_diode --n 3
+says "--n '3'" "from 4 to 1000"
+refused driven_diode --amplitudes 0.1,
+says "--amplitudes '0.1,'" "separated by commas"
+refused driven_diode --defect-at 15
+says "--defect-at '15'" "J <= N/2"
+refused driven_diode --alpha
+says "--alpha needs a value"
+run 0 driven_diode --csv --n 6 --amplitudes 0.01
+[ "$(head -n 1 "$out")" = "amplitude_over_delta0,forward_over_F0,reverse_over_F0,ratio,forward_passband,reverse_passband" ] ||
+    die "driven_diode --csv header: $(head -n 1 "$out")"
+[ "$(wc -l <"$out")" -eq 2 ] || die "driven_diode --csv: not one row for one amplitude"
 
 # ---- ydiode ----------------------------------------------------------------------
 refused ydiode extra
@@ -244,6 +290,15 @@ refused solitary_wave --trace
 says "--trace needs a value" "file name"
 failed solitary_wave --dt 1e-5
 says "unstable at step"
+refused solitary_wave --launch cannon
+says "--launch 'cannon'" "striker or wave"
+refused solitary_wave --launch wave --n 45
+says "--n must be at least 46"
+refused solitary_wave --launch wave --law tsuji
+says "needs --law hertz"
+run 0 solitary_wave --launch wave --csv
+grep -Eq '^50,1,158000000000,.*,0\.6838[0-9]*,.*,5,1\.000000000,' "$out" ||
+    die "solitary_wave --launch wave: not the exact wave of the striker's energy: $(tail -1 "$out")"
 run 0 solitary_wave
 grep -Eq '^  width, speed > 1e-3 v_max +5 d +\(paper: 11 d, grains 25-35, the ones at rest on either side\)$' \
     "$out" || die "solitary_wave: the width line does not say what each width measures: $(grep width "$out")"
