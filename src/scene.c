@@ -317,24 +317,35 @@ static double total_energy(const run *x)
     return sum;
 }
 
-/* Whole steps of dt toward t_target, `stride` steps per stepping call with
- * the linearisation error sampled after each; stops once auto's axial pass
- * is rejected. */
+/* Observer of a fixed-step segment: sample the linearisation error; stop
+ * the stepping once auto's axial pass is rejected. */
+static int observe_linearisation(void *ctx, const grn_sim *sim)
+{
+    (void)sim;
+    run *x = ctx;
+    sample_linearisation(x);
+    return axial_rejected(x) ? GRN_OBSERVER_STOP : GRN_OK;
+}
+
+/* Whole steps of dt toward t_target in one stepping call, sampling the
+ * linearisation error every `stride` steps from inside it (a public
+ * observer, so that the call's end-of-call checks run once, not once per
+ * sample). */
 static int step_sampled(run *x, unsigned long long n, unsigned long long stride)
 {
-    while (n > 0) {
-        const unsigned long long k = n < stride ? n : stride;
-        int rc = grn_sim_step(x->sim, k);
-        if (rc != GRN_OK)
-            return rc;
-        n -= k;
-        if (k == stride) {
-            sample_linearisation(x);
-            if (axial_rejected(x))
-                return AXIAL_REJECTED;
-        }
-    }
-    return GRN_OK;
+    if (n == 0)
+        return GRN_OK;
+    grn_observer ob = GRN_OBSERVER_INIT;
+    ob.step = observe_linearisation;
+    ob.ctx = x;
+    ob.stride = (size_t)stride;
+    size_t id;
+    int rc = grn_sim_add_observer(x->sim, &ob, &id);
+    if (rc != GRN_OK)
+        return grn_sim_set_error(x->sim, rc, "out of memory for the linearisation sampler");
+    rc = grn_sim_step(x->sim, n);
+    grn_sim_remove_observer(x->sim, id);
+    return rc == GRN_OK && axial_rejected(x) ? AXIAL_REJECTED : rc;
 }
 
 /* Step to time t_target, sampling the linearisation error about
