@@ -83,6 +83,7 @@ typedef struct args {
     int dt_given, integrator_given; /* --dt, --integrator on the command line */
     int settle_given, converged_given; /* --settle; --cap, --n-out or --final-state */
     int final_state; /* --final-state */
+    int wave;        /* --launch wave: the exact solitary wave instead of a striker */
 } args;
 
 enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
@@ -150,6 +151,9 @@ static void print_help(void)
            "  --n-out N              converged: output chain grains at the first try, 2 to 25600\n"
            "                         (default 100; --n sets the incident chains'); a run that\n"
            "                         reaches a far end is repeated with chains 4 times longer\n"
+           "  --launch L             converged: striker (default: grain N of each struck chain\n"
+           "                         gets v_imp) or wave (the exact solitary wave of the striker's\n"
+           "                         amplitude, 0.6816 v_imp, centred at grain 40: no tail)\n"
            "  --final-state          converged: after the table, the displacements and velocities\n"
            "                         of J0, MC 1, TBC 1 and BBC 1 when each run ended\n"
            "  --fast                 converged: the method and step the library advises for an\n"
@@ -396,8 +400,16 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         }
         return cli_bad_value(PROG, opt, val, "the protocol must be converged or paper");
     }
-    if (strcmp(opt, "--n-out") == 0 || strcmp(opt, "--cap") == 0)
+    if (strcmp(opt, "--n-out") == 0 || strcmp(opt, "--cap") == 0 ||
+        strcmp(opt, "--launch") == 0)
         a->converged_given = 1;
+    if (strcmp(opt, "--launch") == 0) {
+        if (strcmp(val, "striker") == 0 || strcmp(val, "wave") == 0) {
+            a->wave = val[0] == 'w';
+            return 0;
+        }
+        return cli_bad_value(PROG, opt, val, "the launch must be striker or wave");
+    }
     if (strcmp(opt, "--n-out") == 0) {
         rc = parse_count(opt, val, 2, CONVERGED_N_MAX,
                          "output chain grains must be a whole number from 2 to 25600", &x);
@@ -526,6 +538,7 @@ static const char *value_needed(const char *opt)
                   {"--protocol", "converged or paper"},
                   {"--n-out", "a number of grains per output chain"},
                   {"--cap", "a number of time units tau"},
+                  {"--launch", "striker or wave"},
                   {"--trace", "a file name"},
                   {"--junction-trace", "a file name"}};
     for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
@@ -580,7 +593,8 @@ static int parse_args(int argc, char **argv, args *a)
                                  "--protocol paper");
     if (a->converged_given && a->protocol == PROTOCOL_PAPER)
         return cli_bad_value(PROG, "--protocol", "paper",
-                             "--cap, --n-out and --final-state belong to the converged protocol");
+                             "--cap, --n-out, --launch and --final-state belong to the converged "
+                             "protocol");
     if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
         return cli_bad_value(PROG, "--fast", "",
                              "--fast chooses the method and the step of the converged protocol: "
@@ -948,6 +962,28 @@ static int build_y_sized(const args *a, double alpha, size_t n_main, size_t n_br
     return rc;
 }
 
+/* --launch wave: the exact solitary wave of the striker's amplitude
+ * (v_max = WAVE_PEAK v_imp) on every incident chain, centred at grain
+ * WAVE_CENTER and running toward the junction. */
+#define WAVE_PEAK 0.6816 /* v_max / v_imp of a striker's wave (docs/solitary-wave.md) */
+#define WAVE_CENTER 40.0
+typedef struct wave_launch {
+    size_t chains[GRN_YJUNCTION_CHAINS], n;
+    double v_peak;
+} wave_launch;
+
+static int launch_waves(void *ctx, grn_sim *sim)
+{
+    const wave_launch *w = ctx;
+    for (size_t k = 0; k < w->n; k++) {
+        int rc = grn_solitary_launch(sim, w->chains[k], WAVE_CENTER, GRN_SOLITARY_TOWARD_FIRST,
+                                     w->v_peak);
+        if (rc != GRN_OK)
+            return rc;
+    }
+    return GRN_OK;
+}
+
 /* The transmission options of a Y's scene: its incident chains, its output
  * chains as ports and grain 0 as the junction. */
 static grn_transmission_options converged_options(const args *a, const grn_yjunction_layout *y,
@@ -1039,6 +1075,14 @@ static int converged_once(const args *a, row *w, size_t n_in, size_t n_out)
     if (rc != GRN_OK)
         status = fail_run("creating the simulation", w->alpha, w->scene, rc, NULL);
     grn_transmission_options to = converged_options(a, &y, w->scene);
+    wave_launch wl = {{0, 0, 0}, to.n_incident, WAVE_PEAK * a->vimp};
+    for (size_t k = 0; k < to.n_incident; k++)
+        wl.chains[k] = to.incident[k];
+    if (a->wave) {
+        to.launch = GRN_TRANSMISSION_LAUNCH_CALLBACK;
+        to.launch_fn = launch_waves;
+        to.launch_ctx = &wl;
+    }
     grn_transmission_result t = GRN_TRANSMISSION_RESULT_INIT;
     if (status == 0 && (rc = grn_transmission_measure(sim, net, &to, &t)) != GRN_OK) {
         status = fail_run("the measurement", w->alpha, w->scene, rc, grn_sim_last_error(sim));
@@ -1469,7 +1513,7 @@ int main(int argc, char **argv)
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
               GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
-              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0, 0};
+              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0, 0, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;

@@ -217,9 +217,13 @@ says "--settle" "--protocol paper"
 refused ydiode --protocol classic
 says "--protocol 'classic'" "converged or paper"
 refused ydiode --protocol paper --cap 100
-says "--cap, --n-out and --final-state belong to the converged protocol"
+says "--cap, --n-out, --launch and --final-state belong to the converged"
 refused ydiode --protocol paper --final-state
 says "--final-state belong to the converged protocol"
+refused ydiode --launch cannon
+says "--launch 'cannon'" "striker or wave"
+refused ydiode --protocol paper --launch wave
+says "--launch and --final-state belong to the converged"
 refused ydiode --cap 5
 says "--cap '5'" "above the 10 tau"
 refused ydiode --n-out 1
