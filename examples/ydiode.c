@@ -142,7 +142,8 @@ static void print_help(void)
            "  --vimp V               impact speed, m/s, > 0 (default 1)\n"
            "  --k K                  Hertz constant, N/m^1.5, > 0 (default 1.58e11)\n"
            "  --law LAW              contact law: hertz (default), tsuji or kk (Kuwabara-Kono),\n"
-           "                         damped laws of the same elastic part (docs/physics.md)\n"
+           "                         damped laws of the same elastic part (docs/physics.md);\n"
+           "                         tsuji and kk need --protocol paper\n"
            "  --e E                  tsuji: the restitution coefficient, 0 < E <= 1 (default 0.9)\n"
            "  --A SECONDS            kk: the dissipative constant A, s, >= 0 (default 1e-7)\n"
            "  --protocol P           converged (default) or paper (above)\n"
@@ -595,6 +596,11 @@ static int parse_args(int argc, char **argv, args *a)
         return cli_bad_value(PROG, "--protocol", "paper",
                              "--cap, --n-out, --launch and --final-state belong to the converged "
                              "protocol");
+    if (a->law != LAW_HERTZ && a->protocol == PROTOCOL_CONVERGED)
+        return cli_bad_value(PROG, "--law", law_names[a->law],
+                             "damped contacts need --protocol paper (the converged protocol's "
+                             "settling reads a damped wave's wake as the striker's tail and "
+                             "would stop every row unsettled)");
     if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
         return cli_bad_value(PROG, "--fast", "",
                              "--fast chooses the method and the step of the converged protocol: "

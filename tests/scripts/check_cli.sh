@@ -202,6 +202,8 @@ refused ydiode --k nan
 says "--k 'nan'" "N/m^1.5 > 0"
 refused ydiode --law rubber
 says "--law 'rubber'" "hertz, tsuji or kk"
+refused ydiode --law tsuji
+says "--law 'tsuji'" "need --protocol paper"
 refused ydiode --e 0
 says "--e '0'" "(0, 1]"
 refused ydiode --A -1
