@@ -2,13 +2,14 @@
  * The symmetric Y of the paper (see yjunction.h): validation, layout of the
  * junction grain and its three chains, grain lookup and the scenes' strikes.
  */
+#include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "granular/chain.h"
 #include "granular/yjunction.h"
-#include "network_internal.h"
-#include "sim_internal.h"
+#include "internal.h"
 #include "yjunction_internal.h"
 
 static const char *const chain_names[GRN_YJUNCTION_CHAINS] = {"MC", "TBC", "BBC"};
@@ -22,13 +23,13 @@ static const double yj_pi = 3.14159265358979323846;
 static int check_alpha(grn_network *net, double alpha_deg)
 {
     if (!isfinite(alpha_deg))
-        return grn__fail(net->err, GRN_EINVAL, "branch angle must be finite (got %g)", alpha_deg);
+        return grn_network_set_error(net, GRN_EINVAL, "branch angle must be finite (got %g)", alpha_deg);
     if (alpha_deg < GRN_YJUNCTION_ALPHA_MIN_DEG)
-        return grn__fail(net->err, GRN_EDOMAIN,
+        return grn_network_set_error(net, GRN_EDOMAIN,
                          "branch angle %g deg is below 30 deg: TBC 1 and BBC 1 would overlap "
                          "(they are 2 d sin(alpha) apart)", alpha_deg);
     if (alpha_deg >= GRN_YJUNCTION_ALPHA_MAX_DEG)
-        return grn__fail(net->err, GRN_EDOMAIN,
+        return grn_network_set_error(net, GRN_EDOMAIN,
                          "branch angle %g deg is not below 90 deg: the branches would not point "
                          "away from the main chain", alpha_deg);
     return GRN_OK;
@@ -37,15 +38,15 @@ static int check_alpha(grn_network *net, double alpha_deg)
 static int check_sizes_and_masses(grn_network *net, const grn_yjunction_options *o)
 {
     if (o->n_main < 1 || o->n_branch < 1)
-        return grn__fail(net->err, GRN_EINVAL,
+        return grn_network_set_error(net, GRN_EINVAL,
                          "every chain needs at least one grain (n_main %zu, n_branch %zu)",
                          o->n_main, o->n_branch);
     if (!grn__positive(o->mass) || !grn__positive(o->branch_mass))
-        return grn__fail(net->err, GRN_EINVAL,
+        return grn_network_set_error(net, GRN_EINVAL,
                          "grain masses must be finite and > 0 (mass %g, branch_mass %g)", o->mass,
                          o->branch_mass);
     if (!grn__positive(o->diameter))
-        return grn__fail(net->err, GRN_EINVAL, "grain diameter must be finite and > 0 (got %g)",
+        return grn_network_set_error(net, GRN_EINVAL, "grain diameter must be finite and > 0 (got %g)",
                          o->diameter);
     return GRN_OK;
 }
@@ -57,7 +58,7 @@ static int check_law(grn_network *net, const grn_force_law *given, grn_force_law
         law->type = grn_force_hertz;
     int rc = grn_force_law_validate(law);
     if (rc != GRN_OK)
-        return grn__fail(net->err, rc, "invalid contact law (%s)", grn_strerror(rc));
+        return grn_network_set_error(net, rc, "invalid contact law (%s)", grn_strerror(rc));
     return GRN_OK;
 }
 
@@ -67,7 +68,7 @@ static int check_region_names(grn_network *net)
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
         size_t existing;
         if (grn_network_find_region(net, names[k], &existing) == GRN_OK)
-            return grn__fail(net->err, GRN_EINVAL, "the network has a region named '%s' already",
+            return grn_network_set_error(net, GRN_EINVAL, "the network has a region named '%s' already",
                              names[k]);
     }
     return GRN_OK;
@@ -82,7 +83,7 @@ static int read_options(grn_network *net, const grn_yjunction_options *given,
     const size_t before_material = offsetof(grn_yjunction_options, material);
     if (given->struct_size != sizeof(grn_yjunction_options) &&
         given->struct_size != before_material)
-        return grn__fail(net->err, GRN_EVERSION, "grn_yjunction_options size %zu, expected %zu",
+        return grn_network_set_error(net, GRN_EVERSION, "grn_yjunction_options size %zu, expected %zu",
                          given->struct_size, sizeof(grn_yjunction_options));
     memset(o, 0, sizeof *o);
     memcpy(o, given, given->struct_size);
@@ -90,22 +91,22 @@ static int read_options(grn_network *net, const grn_yjunction_options *given,
     if (!o->material)
         return GRN_OK;
     if (grn_material_validate(o->material) != GRN_OK)
-        return grn__fail(net->err, GRN_EINVAL,
+        return grn_network_set_error(net, GRN_EINVAL,
                          "the Y's material needs finite E > 0, -1 < nu < 0.5 and density > 0");
     if (o->mass != 0.0 || o->branch_mass != 0.0)
-        return grn__fail(net->err, GRN_EINVAL,
+        return grn_network_set_error(net, GRN_EINVAL,
                          "masses %g and %g and a material: set mass and branch_mass to 0 to take "
                          "them from the density",
                          o->mass, o->branch_mass);
     if (!grn__positive(o->diameter))
-        return grn__fail(net->err, GRN_EINVAL, "grain diameter must be finite and > 0 (got %g)",
+        return grn_network_set_error(net, GRN_EINVAL, "grain diameter must be finite and > 0 (got %g)",
                          o->diameter);
     const double r = 0.5 * o->diameter;
     int rc = grn_material_sphere_mass(o->material, o->diameter, &o->mass);
     if (rc == GRN_OK && !o->law.type)
         rc = grn_material_hertz_k(o->material, r, o->material, r, &o->law.params[0]);
     if (rc != GRN_OK)
-        return grn__fail(net->err, rc, "the material's mass or Hertz constant is not representable");
+        return grn_network_set_error(net, rc, "the material's mass or Hertz constant is not representable");
     o->branch_mass = o->mass;
     return GRN_OK;
 }
@@ -114,7 +115,7 @@ static int check_options(grn_network *net, const grn_yjunction_options *o,
                          const grn_yjunction_layout *layout, grn_force_law *law)
 {
     if (layout->struct_size != sizeof(grn_yjunction_layout))
-        return grn__fail(net->err, GRN_EVERSION, "grn_yjunction_layout size %zu, expected %zu",
+        return grn_network_set_error(net, GRN_EVERSION, "grn_yjunction_layout size %zu, expected %zu",
                          layout->struct_size, sizeof(grn_yjunction_layout));
     int rc = check_alpha(net, o->alpha_deg);
     if (rc == GRN_OK)
@@ -197,7 +198,7 @@ int grn_yjunction_add(grn_network *net, const grn_yjunction_options *opts,
     if (!net)
         return GRN_EINVAL;
     if (!layout)
-        return grn__fail(net->err, GRN_EINVAL, "NULL layout");
+        return grn_network_set_error(net, GRN_EINVAL, "NULL layout");
     const grn_yjunction_options defaults = GRN_YJUNCTION_OPTIONS_INIT;
     grn_yjunction_options resolved;
     int rc = read_options(net, opts ? opts : &defaults, &resolved);
@@ -209,18 +210,20 @@ int grn_yjunction_add(grn_network *net, const grn_yjunction_options *opts,
     if (rc != GRN_OK)
         return rc;
     /* Past validation only memory can fail; undo everything if it does. */
-    const grn__network_mark mark = grn__network_mark_now(net);
+    grn_network_mark mark;
+    rc = grn_network_mark_take(net, &mark);
+    if (rc != GRN_OK)
+        return rc;
     grn_yjunction_layout y = *layout;
     rc = lay_y(net, o, &law, &y);
     if (rc != GRN_OK) {
         char msg[GRN_ERRMSG_SIZE];
-        memcpy(msg, net->err, sizeof msg);
-        grn__network_truncate(net, mark);
-        return grn__fail(net->err, rc, "laying the Y failed: %s", msg);
+        snprintf(msg, sizeof msg, "%s", grn_network_last_error(net));
+        grn_network_rollback(net, &mark);
+        return grn_network_set_error(net, rc, "laying the Y failed: %s", msg);
     }
     *layout = y;
-    grn__clear_error(net->err);
-    return GRN_OK;
+    return grn_network_set_error(net, GRN_OK, "%s", "");
 }
 
 int grn_yjunction_build(grn_network **out, const grn_yjunction_options *opts,
@@ -325,10 +328,11 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
     if (!sim)
         return GRN_EINVAL;
     if (!grn__yjunction_layout_ok(y))
-        return grn__fail(sim->err, GRN_EINVAL, "the layout is NULL or was not filled by grn_yjunction_add()");
+        return grn_sim_set_error(sim, GRN_EINVAL,
+                                 "the layout is NULL or was not filled by grn_yjunction_add()");
     grn_yjunction_roles roles;
     if (grn_yjunction_scene_roles(scene, &roles) != GRN_OK)
-        return grn__fail(sim->err, GRN_EINVAL, "unknown scene %d", (int)scene);
+        return grn_sim_set_error(sim, GRN_EINVAL, "unknown scene %d", (int)scene);
     if (!grn__positive(vimp))
         return grn_sim_strike_chain(sim, y->chain[roles.incident[0]], vimp); /* its message */
     /* remember the strikers' velocities so that a failed strike undoes the others */
@@ -337,28 +341,28 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
     for (size_t k = 0; k < roles.n_incident; k++) {
         grn_yjunction_chain c = roles.incident[k];
         const size_t chain = y->chain[c];
-        if (chain >= sim->n_chains)
-            return grn__fail(sim->err, GRN_ERANGE,
-                             "the layout's %s is chain %zu: the network has %zu",
-                             grn_yjunction_chain_name(c), chain, sim->n_chains);
-        /* the grain grn_sim_strike_chain() sets */
-        striker[k] = sim->chain_first[chain] + sim->chain_n[chain] - 1;
+        size_t first, n, n_chains = 0;
+        grn_sim_chain_count(sim, &n_chains);
+        if (grn_sim_chain(sim, chain, &first, &n, NULL) != GRN_OK)
+            return grn_sim_set_error(sim, GRN_ERANGE,
+                                     "the layout's %s is chain %zu: the network has %zu",
+                                     grn_yjunction_chain_name(c), chain, n_chains);
+        striker[k] = first + n - 1; /* the grain grn_sim_strike_chain() sets */
         int rc = grn_sim_velocity(sim, striker[k], before[k]);
         if (rc != GRN_OK)
-            return grn__fail(sim->err, rc, "the striker of %s, grain %zu, %s",
-                             grn_yjunction_chain_name(c), striker[k],
-                             rc == GRN_ERANGE ? "is not in the simulation"
-                                              : "has no finite velocity");
+            return grn_sim_set_error(sim, rc, "the striker of %s, grain %zu, %s",
+                                     grn_yjunction_chain_name(c), striker[k],
+                                     rc == GRN_ERANGE ? "is not in the simulation"
+                                                      : "has no finite velocity");
     }
     for (size_t k = 0; k < roles.n_incident; k++) {
         int rc = grn_sim_strike_chain(sim, y->chain[roles.incident[k]], vimp);
         if (rc != GRN_OK) {
             char why[GRN_ERRMSG_SIZE]; /* the undo's setters clear the message */
-            memcpy(why, sim->err, sizeof why);
+            snprintf(why, sizeof why, "%s", grn_sim_last_error(sim));
             while (k-- > 0)
                 grn_sim_set_velocity(sim, striker[k], before[k]);
-            memcpy(sim->err, why, sizeof why);
-            return rc;
+            return grn_sim_set_error(sim, rc, "%s", why);
         }
     }
     return GRN_OK;

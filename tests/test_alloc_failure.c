@@ -239,6 +239,48 @@ static int device_scenario(void)
     return rc;
 }
 
+/* A star into a network that holds a chain already, then a cascade with
+ * chains of their own masses (grains given their material one by one,
+ * contacts from grn_network_hertz_law()): a failure anywhere must leave the
+ * network as it was (rollback), checked here; GRN_EINVAL if it was not. */
+static int junction_scenario(void)
+{
+    grn_network *net = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 3;
+    spec.origin[1] = 1.0;
+    grn_junction_options jo = GRN_JUNCTION_OPTIONS_INIT;
+    jo.angle_deg[0] = 40.0;
+    jo.angle_deg[1] = -70.0;
+    for (int c = 0; c < 3; c++)
+        jo.chain[c].n = 20;
+    grn_junction_layout jl = GRN_JUNCTION_LAYOUT_INIT;
+    grn_cascade_options co = GRN_CASCADE_OPTIONS_INIT;
+    for (int s = 0; s < 2; s++)
+        for (int c = 0; c < 3; c++) {
+            co.junction[s].chain[c].n = 12;
+            co.junction[s].chain[c].mass = 0.6e-3;
+        }
+    co.junction[0].origin[0] = -1.0;
+    grn_cascade_layout cl = GRN_CASCADE_LAYOUT_INIT;
+    size_t before[2], after[2];
+    int rc = grn_network_create(&net);
+    EXPECT_NULL_ON_FAILURE(rc, net);
+    if (rc == GRN_OK)
+        rc = grn_chain_add(net, &spec, NULL);
+    for (int step = 0; step < 2 && rc == GRN_OK; step++) {
+        grn_network_grain_count(net, &before[0]);
+        grn_network_region_count(net, &before[1]);
+        rc = step == 0 ? grn_junction_add(net, &jo, &jl) : grn_cascade_add(net, &co, &cl);
+        grn_network_grain_count(net, &after[0]);
+        grn_network_region_count(net, &after[1]);
+        if (rc != GRN_OK && (after[0] != before[0] || after[1] != before[1]))
+            rc = GRN_EINVAL;
+    }
+    grn_network_destroy(net);
+    return rc;
+}
+
 /* A two-point sweep on the calling thread (the counters above are not
  * thread-safe; threads share the same allocation sites). */
 static int sweep_scenario(void)
@@ -365,6 +407,12 @@ static void test_device_allocations_fail_cleanly(void **state)
     walk(device_scenario, "device");
 }
 
+static void test_junction_allocations_fail_cleanly(void **state)
+{
+    (void)state;
+    walk(junction_scenario, "junction");
+}
+
 static void test_sweep_allocations_fail_cleanly(void **state)
 {
     (void)state;
@@ -382,6 +430,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_chain_allocations_fail_cleanly),
         cmocka_unit_test(test_y_allocations_fail_cleanly),
+        cmocka_unit_test(test_junction_allocations_fail_cleanly),
         cmocka_unit_test(test_sweep_allocations_fail_cleanly),
         cmocka_unit_test(test_device_allocations_fail_cleanly),
         cmocka_unit_test(test_linear_allocations_fail_cleanly),

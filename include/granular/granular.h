@@ -24,6 +24,7 @@
 #include "granular/probe.h"
 #include "granular/quasiparticle.h"
 #include "granular/yjunction.h"
+#include "granular/junction.h"
 #include "granular/scene.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
