@@ -139,3 +139,193 @@ int grn_quasiparticle_evaluate(double alpha_rad,
     *out = r;
     return GRN_OK;
 }
+
+/* ---- stars and asymmetric Ys (docs/theory.md, "Stars and asymmetric Ys") ---- */
+
+#define QP_CHAINS (GRN_QUASIPARTICLE_MAX_BRANCHES + 1)
+
+/* A star read and checked: outward unit axes and masses of its chains. */
+typedef struct qp_star {
+    unsigned n; /* chains, 1 + branches */
+    double e[QP_CHAINS][2];
+    double m[QP_CHAINS];
+} qp_star;
+
+static int read_star(const grn_quasiparticle_star *s, qp_star *q)
+{
+    if (s->struct_size != sizeof(grn_quasiparticle_star))
+        return GRN_EVERSION;
+    if (s->n_branches < 1 || s->n_branches > GRN_QUASIPARTICLE_MAX_BRANCHES)
+        return GRN_EINVAL;
+    q->n = s->n_branches + 1;
+    for (unsigned c = 0; c < q->n; c++) {
+        if (!isfinite(s->mass[c]))
+            return GRN_EINVAL;
+        if (!(s->mass[c] > 0.0))
+            return GRN_EDOMAIN;
+        q->m[c] = s->mass[c];
+    }
+    /* the MC runs into the junction along +x: its outward axis is -x */
+    q->e[0][0] = -1.0;
+    q->e[0][1] = 0.0;
+    for (unsigned k = 1; k < q->n; k++) {
+        const double a = s->angle_deg[k - 1];
+        if (!isfinite(a))
+            return GRN_EINVAL;
+        if (!(a > -180.0 && a < 180.0))
+            return GRN_EDOMAIN;
+        const double r = a * (grn_qp_pi / 180.0);
+        q->e[k][0] = cos(r);
+        q->e[k][1] = sin(r);
+    }
+    return GRN_OK;
+}
+
+/* u = M^+ e_s for the body M = sum_{k in members} m_k e_k e_k^T; 0 when
+ * e_s is not in M's range (the body cannot take momentum along e_s). */
+static int body_response(const qp_star *q, unsigned members, const double es[2], double u[2])
+{
+    double a = 0.0, b = 0.0, c = 0.0; /* M = [[a, b], [b, c]] */
+    for (unsigned k = 0; k < q->n; k++)
+        if (members & (1u << k)) {
+            a += q->m[k] * q->e[k][0] * q->e[k][0];
+            b += q->m[k] * q->e[k][0] * q->e[k][1];
+            c += q->m[k] * q->e[k][1] * q->e[k][1];
+        }
+    const double tr = a + c, det = a * c - b * b;
+    if (!(tr > 0.0))
+        return 0;
+    if (det > 1e-12 * tr * tr) {
+        u[0] = (c * es[0] - b * es[1]) / det;
+        u[1] = (a * es[1] - b * es[0]) / det;
+        return 1;
+    }
+    /* rank one (all members on one line n): M = tr n n^T, M^+ = n n^T / tr */
+    const double n0 = a >= c ? a : b, n1 = a >= c ? b : c, len = hypot(n0, n1);
+    const double nx = n0 / len, ny = n1 / len;
+    if (fabs(es[0] * ny - es[1] * nx) > 1e-9)
+        return 0;
+    const double along = (es[0] * nx + es[1] * ny) / tr;
+    u[0] = along * nx;
+    u[1] = along * ny;
+    return 1;
+}
+
+/* The body's response to an impulse along e_s, with every chain whose
+ * impulse m_k e_k.U (U = -J u, J > 0) would pull dropped; a[k] = e_k . u. */
+static int settle_body(const qp_star *q, unsigned *members, const double es[2], double a[QP_CHAINS])
+{
+    for (;;) {
+        double u[2];
+        if (*members == 0 || !body_response(q, *members, es, u))
+            return GRN_EDOMAIN;
+        double scale = 0.0, worst = 0.0;
+        unsigned drop = QP_CHAINS;
+        for (unsigned k = 0; k < q->n; k++) {
+            a[k] = (*members & (1u << k)) ? q->e[k][0] * u[0] + q->e[k][1] * u[1] : 0.0;
+            scale = fmax(scale, fabs(a[k]));
+        }
+        for (unsigned k = 0; k < q->n; k++)
+            if (a[k] > 1e-12 * scale && a[k] > worst) {
+                worst = a[k];
+                drop = k;
+            }
+        if (drop == QP_CHAINS)
+            return GRN_OK;
+        *members &= ~(1u << drop);
+    }
+}
+
+/* sum_k m_k a_k^2 = e_s^T M^+ e_s = 1 / M_s */
+static double inverse_effective_mass(const qp_star *q, unsigned members, const double a[QP_CHAINS])
+{
+    double s = 0.0;
+    for (unsigned k = 0; k < q->n; k++)
+        if (members & (1u << k))
+            s += q->m[k] * a[k] * a[k];
+    return s;
+}
+
+/* One chain s struck, the body at rest: a 1-D collision of m_s with M_s. */
+static void single_incident(const qp_star *q, unsigned s, unsigned members,
+                            const double a[QP_CHAINS], grn_quasiparticle_partition *r)
+{
+    const double Ms = 1.0 / inverse_effective_mass(q, members, a);
+    const double beta = q->m[s] / Ms;
+    const double passed = gamma_t_of(beta);
+    for (unsigned k = 0; k < q->n; k++)
+        r->gamma[k] = (members & (1u << k)) ? passed * q->m[k] * a[k] * a[k] * Ms : 0.0;
+    r->gamma[s] = gamma_r_of(beta);
+    r->beta = beta;
+    r->participating = 1.0;
+}
+
+/* Every branch struck (outward velocity -1 each), the MC (s = 0) at rest.
+ * The branches' velocities w split into w_par = p M_s a (p = <w, a>, in
+ * the mass-weighted product) and a part the MC cannot take; w_par collides
+ * with the MC as one particle of mass M_s. */
+static void all_branches_incident(const qp_star *q, unsigned members, const double a[QP_CHAINS],
+                                  grn_quasiparticle_partition *r)
+{
+    double e_in = 0.0, p = 0.0;
+    for (unsigned k = 1; k < q->n; k++) {
+        e_in += 0.5 * q->m[k];
+        if (members & (1u << k))
+            p -= q->m[k] * a[k];
+    }
+    const double Ms = 1.0 / inverse_effective_mass(q, members, a);
+    const double beta = Ms / q->m[0], e_par = 0.5 * Ms * p * p;
+    /* velocity factor of the colliding part after the collision: gone
+     * (heavy, repeated collisions) or bounced back (light) */
+    const double kept = beta >= 1.0 ? 0.0 : (beta - 1.0) / (beta + 1.0);
+    r->gamma[0] = gamma_t_of(beta) * e_par / e_in;
+    for (unsigned k = 1; k < q->n; k++) {
+        const double w = (members & (1u << k)) ? -1.0 - (1.0 - kept) * p * Ms * a[k] : -1.0;
+        r->gamma[k] = 0.5 * q->m[k] * w * w / e_in;
+    }
+    r->beta = beta;
+    r->participating = e_par / e_in;
+}
+
+int grn_quasiparticle_star_partition(const grn_quasiparticle_star *star,
+                                     grn_quasiparticle_launch launch, unsigned branch,
+                                     grn_quasiparticle_partition *out)
+{
+    if (!star || !out)
+        return GRN_EINVAL;
+    if (out->struct_size != sizeof(grn_quasiparticle_partition))
+        return GRN_EVERSION;
+    qp_star q;
+    int rc = read_star(star, &q);
+    if (rc != GRN_OK)
+        return rc;
+    if (launch != GRN_QUASIPARTICLE_PLUS && launch != GRN_QUASIPARTICLE_MINUS &&
+        launch != GRN_QUASIPARTICLE_BRANCH)
+        return GRN_EINVAL;
+    if (launch == GRN_QUASIPARTICLE_BRANCH && (branch < 1 || branch > star->n_branches))
+        return GRN_EINVAL;
+    /* the single chain s and the body: every other chain */
+    const unsigned s = launch == GRN_QUASIPARTICLE_BRANCH ? branch : 0u;
+    const unsigned all = (1u << q.n) - 1u;
+    unsigned members = all & ~(1u << s);
+    double a[QP_CHAINS];
+    rc = settle_body(&q, &members, q.e[s], a);
+    if (rc != GRN_OK)
+        return rc;
+    grn_quasiparticle_partition r = GRN_QUASIPARTICLE_PARTITION_INIT;
+    r.n_chains = q.n;
+    if (launch == GRN_QUASIPARTICLE_PLUS)
+        all_branches_incident(&q, members, a, &r);
+    else
+        single_incident(&q, s, members, a, &r);
+    for (unsigned k = 0; k < q.n; k++) {
+        const int incident = launch == GRN_QUASIPARTICLE_PLUS ? k != 0 : k == s;
+        if (incident)
+            r.gamma_r += r.gamma[k];
+        else
+            r.gamma_t += r.gamma[k];
+    }
+    r.inactive = all & ~members & ~(1u << s);
+    *out = r;
+    return GRN_OK;
+}

@@ -164,6 +164,115 @@ GRN_API int grn_quasiparticle_evaluate(double alpha_rad,
                                        const grn_quasiparticle_params *params,
                                        grn_quasiparticle_result *out);
 
+
+/* ---- asymmetric Ys and stars ------------------------------------------------ */
+
+/** Most branches of a star in the theory (as GRN_JUNCTION_MAX_BRANCHES). */
+#define GRN_QUASIPARTICLE_MAX_BRANCHES 8
+
+/**
+ * A star junction for the quasi-particle theory (docs/theory.md, "Stars
+ * and asymmetric Ys"): a main chain (MC) running into the junction along
+ * +x and n branches leaving it at angle_deg[k] (degrees from +x, positive
+ * counter-clockwise, as the builder's junction.h). Only mass ratios
+ * matter: a chain's quasi-particle mass is a fixed multiple of its grain
+ * mass, the same multiple in every Hertz chain. Start from
+ * GRN_QUASIPARTICLE_STAR_INIT.
+ */
+typedef struct grn_quasiparticle_star {
+    size_t struct_size;  /**< sizeof(grn_quasiparticle_star), set by the INIT macro */
+    unsigned n_branches; /**< 1..GRN_QUASIPARTICLE_MAX_BRANCHES; default 2 */
+    /** Branch angles, degrees, finite, -180 < angle < 180; default {60, -60}. */
+    double angle_deg[GRN_QUASIPARTICLE_MAX_BRANCHES];
+    /** Grain masses, finite and > 0, any unit: [0] the MC, [k] branch k; default 1. */
+    double mass[GRN_QUASIPARTICLE_MAX_BRANCHES + 1];
+} grn_quasiparticle_star;
+
+/** The paper's Y at 60 degrees. */
+#define GRN_QUASIPARTICLE_STAR_INIT                                            \
+    {sizeof(grn_quasiparticle_star), 2u, {60.0, -60.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, \
+     {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0}}
+
+/** Which chains are struck at their far end. */
+typedef enum grn_quasiparticle_launch {
+    GRN_QUASIPARTICLE_PLUS = 0,  /**< every branch at once (the paper's "+") */
+    GRN_QUASIPARTICLE_MINUS = 1, /**< the main chain (the paper's "-") */
+    GRN_QUASIPARTICLE_BRANCH = 2 /**< one branch alone */
+} grn_quasiparticle_launch;
+
+/**
+ * The theory's partition of the incident energy E^I among the chains.
+ * Set struct_size (GRN_QUASIPARTICLE_PARTITION_INIT) before the call.
+ */
+typedef struct grn_quasiparticle_partition {
+    size_t struct_size; /**< sizeof(grn_quasiparticle_partition) */
+    unsigned n_chains;  /**< 1 + n_branches */
+    /**
+     * Share of E^I each chain holds at the end: [0] the MC, [k] branch k.
+     * For an output chain what it received, for an incident chain what it
+     * reflected. The shares sum to 1 (to round-off).
+     */
+    double gamma[GRN_QUASIPARTICLE_MAX_BRANCHES + 1];
+    double gamma_t; /**< sum over the output chains */
+    double gamma_r; /**< sum over the incident chains */
+    /**
+     * Mass factor: the incident side's effective mass along the collision
+     * line over the target side's (beta+ or beta- of the symmetric theory);
+     * gamma_T of the colliding part is 1 for beta >= 1, 4 beta/(1 + beta)^2
+     * below.
+     */
+    double beta;
+    /**
+     * Share of E^I that takes part in the collision: 1 when one chain is
+     * struck; for "+" the share of the branches' motion that a junction
+     * conserving momentum along both axes can pass to the MC (1 for a
+     * symmetric star). The rest is reflected.
+     */
+    double participating;
+    /** Chains that stay out of the collision (their contact would pull): a bit per chain. */
+    unsigned inactive;
+} grn_quasiparticle_partition;
+
+/** Initialiser of a partition to be filled. */
+#define GRN_QUASIPARTICLE_PARTITION_INIT                                       \
+    {sizeof(grn_quasiparticle_partition), 0u, {0.0}, 0.0, 0.0, 0.0, 0.0, 0u}
+
+/**
+ * Quasi-particle partition of a star (docs/theory.md, "Stars and
+ * asymmetric Ys"). One side of the collision is a single chain s (the MC
+ * for "-" and "+", the struck branch for GRN_QUASIPARTICLE_BRANCH), with
+ * outward unit axis e_s and mass m_s; the other side B (the branches for
+ * "-" and "+", every other chain for a branch launch) moves as one body:
+ * its chains' velocities change by e_k . U for one vector U, so it has the
+ * mass tensor M = sum_{k in B} m_k e_k e_k^T. Momentum along both axes and
+ * kinetic energy are conserved at a massless junction, which makes the
+ * collision one-dimensional along e_s with the effective mass
+ *
+ *     M_s = 1 / (e_s^T M^+ e_s),   shares of B:  m_k (e_k . u)^2 M_s,  u = M^+ e_s,
+ *
+ * and the paper's rule: the colliding part is transmitted whole when the
+ * incident side is the heavier (beta >= 1) and 4 beta/(1 + beta)^2 of it
+ * otherwise. A chain of B whose impulse would pull (e_k . u > 0) leaves
+ * the body and takes no part. For two branches (an asymmetric Y) the
+ * partition follows from the conservation laws alone. A symmetric star
+ * {a, -a} reproduces grn_quasiparticle_evaluate() exactly.
+ *
+ * @param star   the junction (read only during the call)
+ * @param launch which chains are struck
+ * @param branch for GRN_QUASIPARTICLE_BRANCH the struck branch, 1..n_branches; else ignored
+ * @param out    receives the partition; struct_size set by the caller
+ * @return GRN_OK, GRN_EINVAL (NULL, an unknown launch, a branch out of range,
+ *         n_branches outside 1..GRN_QUASIPARTICLE_MAX_BRANCHES, an angle or
+ *         mass NaN or infinite), GRN_EVERSION (struct_size of star or out)
+ *         or GRN_EDOMAIN (an angle outside (-180, 180), a mass <= 0, or a
+ *         junction that cannot balance the collision's impulse: the other
+ *         side cannot take momentum along e_s, e.g. one branch at a nonzero
+ *         angle); *out untouched on failure
+ */
+GRN_API int grn_quasiparticle_star_partition(const grn_quasiparticle_star *star,
+                                             grn_quasiparticle_launch launch, unsigned branch,
+                                             grn_quasiparticle_partition *out);
+
 #ifdef __cplusplus
 }
 #endif
