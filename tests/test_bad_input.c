@@ -37,6 +37,7 @@
 #include "granular/eigen.h"
 #include "granular/force.h"
 #include "granular/integrator.h"
+#include "granular/junction.h"
 #include "granular/linchain.h"
 #include "granular/material.h"
 #include "granular/network.h"
@@ -99,6 +100,9 @@ typedef struct outputs {
     grn_yjunction_roles roles;
     grn_quasiparticle_result qres;
     grn_yjunction_layout layout;
+    grn_junction_layout jlayout;
+    grn_cascade_layout clayout;
+    grn_quasiparticle_partition qpart;
     grn_scene_result result;
     grn_stepsize_model ssmodel;
     grn_ledger ledger;
@@ -337,6 +341,9 @@ static void fill_outputs(outputs *o)
 {
     memset(o, 0xA5, sizeof *o);
     o->layout.struct_size = sizeof o->layout;
+    o->jlayout.struct_size = sizeof o->jlayout;
+    o->clayout.struct_size = sizeof o->clayout;
+    o->qpart.struct_size = sizeof o->qpart;
     o->result.struct_size = sizeof o->result;
     o->ssmodel.struct_size = sizeof o->ssmodel;
 }
@@ -1679,6 +1686,13 @@ static int valid_quasiparticle(fixture *fx)
     return rc == GRN_OK ? expect(fabs(r.beta_plus - 0.5) <= 4.0 * DBL_EPSILON) : rc;
 }
 
+static int star_with(fixture *fx, grn_quasiparticle_star s, grn_quasiparticle_launch launch,
+                     unsigned branch)
+{
+    return grn_quasiparticle_star_partition(&s, launch, branch, &fx->out.qpart);
+}
+
+#define QP_STAR_WITH(stmt) grn_quasiparticle_star s = GRN_QUASIPARTICLE_STAR_INIT; s.angle_deg[1] = -70.0; stmt;
 #define QP_PARAMS_WITH(stmt) grn_quasiparticle_params p = qp_params(); stmt;
 #define QP_CASES(X, M)                                                         \
     X(M, deg_nan, "grn_quasiparticle_deg_to_rad: degrees NaN", GRN_EINVAL, ERR_NONE, return grn_quasiparticle_deg_to_rad(NAN, &fx->out.d[0]);) \
@@ -1739,7 +1753,38 @@ static int valid_quasiparticle(fixture *fx)
       QP_PARAMS_WITH(p.mass_ratio = -1.0) return evaluate_with(fx, 0.5, p);) \
     X(M, ev_mu_zero, "grn_quasiparticle_evaluate: mass_ratio 0", GRN_EDOMAIN, ERR_NONE, \
       QP_PARAMS_WITH(p.mass_ratio = 0.0) return evaluate_with(fx, 0.5, p);) \
-    X(M, ev_out_null, "grn_quasiparticle_evaluate: out NULL", GRN_EINVAL, ERR_NONE, return grn_quasiparticle_evaluate(0.5, NULL, NULL);)
+    X(M, ev_out_null, "grn_quasiparticle_evaluate: out NULL", GRN_EINVAL, ERR_NONE, return grn_quasiparticle_evaluate(0.5, NULL, NULL);) \
+    X(M, star_null, "grn_quasiparticle_star_partition: star NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_quasiparticle_star_partition(NULL, GRN_QUASIPARTICLE_PLUS, 0, &fx->out.qpart);) \
+    X(M, star_out_null, "grn_quasiparticle_star_partition: out NULL", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH((void)0) return grn_quasiparticle_star_partition(&s, GRN_QUASIPARTICLE_PLUS, 0, NULL);) \
+    X(M, star_size, "grn_quasiparticle_star_partition: star struct_size 0", GRN_EVERSION, ERR_NONE, \
+      QP_STAR_WITH(s.struct_size = 0) return star_with(fx, s, GRN_QUASIPARTICLE_PLUS, 0);) \
+    X(M, star_out_size, "grn_quasiparticle_star_partition: out struct_size 0", GRN_EVERSION, ERR_NONE, \
+      QP_STAR_WITH(fx->out.qpart.struct_size = 0) const int rc = star_with(fx, s, GRN_QUASIPARTICLE_PLUS, 0); \
+      fx->out.qpart.struct_size = sizeof fx->out.qpart; return rc;) \
+    X(M, star_n_zero, "grn_quasiparticle_star_partition: n_branches 0", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH(s.n_branches = 0) return star_with(fx, s, GRN_QUASIPARTICLE_PLUS, 0);) \
+    X(M, star_n_nine, "grn_quasiparticle_star_partition: n_branches 9", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH(s.n_branches = GRN_QUASIPARTICLE_MAX_BRANCHES + 1) return star_with(fx, s, GRN_QUASIPARTICLE_PLUS, 0);) \
+    X(M, star_angle_nan, "grn_quasiparticle_star_partition: angle NaN", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH(s.angle_deg[1] = NAN) return star_with(fx, s, GRN_QUASIPARTICLE_MINUS, 0);) \
+    X(M, star_angle_180, "grn_quasiparticle_star_partition: angle 180", GRN_EDOMAIN, ERR_NONE, \
+      QP_STAR_WITH(s.angle_deg[0] = 180.0) return star_with(fx, s, GRN_QUASIPARTICLE_MINUS, 0);) \
+    X(M, star_mass_zero, "grn_quasiparticle_star_partition: MC mass 0", GRN_EDOMAIN, ERR_NONE, \
+      QP_STAR_WITH(s.mass[0] = 0.0) return star_with(fx, s, GRN_QUASIPARTICLE_MINUS, 0);) \
+    X(M, star_mass_inf, "grn_quasiparticle_star_partition: branch mass +inf", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH(s.mass[2] = INFINITY) return star_with(fx, s, GRN_QUASIPARTICLE_MINUS, 0);) \
+    X(M, star_launch, "grn_quasiparticle_star_partition: launch 3", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH((void)0) return star_with(fx, s, (grn_quasiparticle_launch)3, 0);) \
+    X(M, star_branch_zero, "grn_quasiparticle_star_partition: branch launch of branch 0", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH((void)0) return star_with(fx, s, GRN_QUASIPARTICLE_BRANCH, 0);) \
+    X(M, star_branch_three, "grn_quasiparticle_star_partition: branch 3 of 2", GRN_EINVAL, ERR_NONE, \
+      QP_STAR_WITH((void)0) return star_with(fx, s, GRN_QUASIPARTICLE_BRANCH, 3);) \
+    X(M, star_one_side, "grn_quasiparticle_star_partition: branches {30, 60}, nothing balances", GRN_EDOMAIN, ERR_NONE, \
+      QP_STAR_WITH(s.angle_deg[1] = 30.0) return star_with(fx, s, GRN_QUASIPARTICLE_MINUS, 0);) \
+    X(M, star_tilted_single, "grn_quasiparticle_star_partition: one branch at 30 deg", GRN_EDOMAIN, ERR_NONE, \
+      QP_STAR_WITH(s.n_branches = 1; s.angle_deg[0] = 30.0) return star_with(fx, s, GRN_QUASIPARTICLE_PLUS, 0);)
 
 MODULE_TEST(QP, valid_quasiparticle)
 
@@ -2017,6 +2062,118 @@ static int valid_yjunction(fixture *fx)
       return grn_yjunction_strike(fx->sim, &fx->ylayout, GRN_YJUNCTION_SINGLE, 1.0);)
 
 MODULE_TEST(YJUNCTION, valid_yjunction)
+
+/* ------------------------------------------------------------------------ */
+/* junction.h                                                               */
+
+/* A small asymmetric Y away from the fixture's chain (which lies on +x). */
+static grn_junction_options small_star(void)
+{
+    grn_junction_options o = GRN_JUNCTION_OPTIONS_INIT;
+    o.angle_deg[0] = 40.0;
+    o.angle_deg[1] = -70.0;
+    for (int c = 0; c < 3; c++)
+        o.chain[c].n = 8;
+    o.origin[1] = 1.0;
+    return o;
+}
+
+static int j_add(fixture *fx, grn_junction_options o)
+{
+    return grn_junction_add(fx->net, &o, &fx->out.jlayout);
+}
+
+static grn_cascade_options small_cascade(void)
+{
+    grn_cascade_options o = GRN_CASCADE_OPTIONS_INIT;
+    for (int s = 0; s < 2; s++)
+        for (int c = 0; c < 3; c++)
+            o.junction[s].chain[c].n = 6;
+    o.junction[0].origin[1] = -1.0;
+    return o;
+}
+
+static int c_add(fixture *fx, grn_cascade_options o)
+{
+    return grn_cascade_add(fx->net, &o, &fx->out.clayout);
+}
+
+static int valid_junction(fixture *fx)
+{
+    grn_network *net = NULL;
+    grn_junction_layout l = GRN_JUNCTION_LAYOUT_INIT;
+    grn_cascade_layout c = GRN_CASCADE_LAYOUT_INIT;
+    const grn_junction_options o = small_star();
+    const grn_cascade_options co = small_cascade();
+    int rc = grn_network_create(&net);
+    if (rc == GRN_OK)
+        rc = grn_junction_add(net, &o, &l);
+    if (rc == GRN_OK)
+        rc = grn_cascade_add(net, &co, &c);
+    grn_network_destroy(net);
+    (void)fx;
+    return rc == GRN_OK ? expect(l.n_chains == 3 && c.n_junctions == 2) : rc;
+}
+
+#define J_WITH(stmt) grn_junction_options o = small_star(); stmt;
+#define C_WITH(stmt) grn_cascade_options o = small_cascade(); stmt;
+#define JUNCTION_CASES(X, M)                                                   \
+    X(M, add_net_null, "grn_junction_add: net NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_junction_options o = small_star(); return grn_junction_add(NULL, &o, &fx->out.jlayout);) \
+    X(M, add_layout_null, "grn_junction_add: layout NULL", GRN_EINVAL, ERR_NET, \
+      const grn_junction_options o = small_star(); return grn_junction_add(fx->net, &o, NULL);) \
+    X(M, add_opts_size, "grn_junction_add: opts struct_size 0", GRN_EVERSION, ERR_NET, J_WITH(o.struct_size = 0) return j_add(fx, o);) \
+    X(M, add_layout_size, "grn_junction_add: layout struct_size 0", GRN_EVERSION, ERR_NET, \
+      const grn_junction_options o = small_star(); fx->out.jlayout.struct_size = 0; \
+      const int rc = grn_junction_add(fx->net, &o, &fx->out.jlayout); fx->out.jlayout.struct_size = sizeof fx->out.jlayout; return rc;) \
+    X(M, add_branches_zero, "grn_junction_add: n_branches 0", GRN_EINVAL, ERR_NET, J_WITH(o.n_branches = 0) return j_add(fx, o);) \
+    X(M, add_branches_nine, "grn_junction_add: n_branches 9", GRN_EINVAL, ERR_NET, J_WITH(o.n_branches = 9) return j_add(fx, o);) \
+    X(M, add_angle_nan, "grn_junction_add: angle NaN", GRN_EINVAL, ERR_NET, J_WITH(o.angle_deg[1] = NAN) return j_add(fx, o);) \
+    X(M, add_angle_180, "grn_junction_add: angle 180 (on the main chain)", GRN_EDOMAIN, ERR_NET, J_WITH(o.angle_deg[0] = 180.0) return j_add(fx, o);) \
+    X(M, add_angle_m200, "grn_junction_add: angle -200", GRN_EDOMAIN, ERR_NET, J_WITH(o.angle_deg[0] = -200.0) return j_add(fx, o);) \
+    X(M, add_direction_inf, "grn_junction_add: direction +inf", GRN_EINVAL, ERR_NET, J_WITH(o.direction_deg = INFINITY) return j_add(fx, o);) \
+    X(M, add_origin_nan, "grn_junction_add: origin NaN", GRN_EINVAL, ERR_NET, J_WITH(o.origin[0] = NAN) return j_add(fx, o);) \
+    X(M, add_n_zero, "grn_junction_add: branch 2 with 0 grains", GRN_EINVAL, ERR_NET, J_WITH(o.chain[2].n = 0) return j_add(fx, o);) \
+    X(M, add_mass_neg, "grn_junction_add: MC mass -1", GRN_EINVAL, ERR_NET, J_WITH(o.chain[0].mass = -1.0) return j_add(fx, o);) \
+    X(M, add_mass_nan, "grn_junction_add: branch mass NaN", GRN_EINVAL, ERR_NET, J_WITH(o.chain[1].mass = NAN) return j_add(fx, o);) \
+    X(M, add_diam_zero, "grn_junction_add: diameter 0", GRN_EINVAL, ERR_NET, J_WITH(o.chain[1].diameter = 0.0) return j_add(fx, o);) \
+    X(M, add_diam_inf, "grn_junction_add: diameter +inf", GRN_EINVAL, ERR_NET, J_WITH(o.chain[0].diameter = INFINITY) return j_add(fx, o);) \
+    X(M, add_material_bad, "grn_junction_add: material nu 0.5", GRN_EINVAL, ERR_NET, \
+      const grn_material m = {193e9, 0.5, 7800.0}; J_WITH(o.chain[2].material = &m) return j_add(fx, o);) \
+    X(M, add_material_tiny, "grn_junction_add: a density whose grain mass underflows", GRN_EDOMAIN, ERR_NET, \
+      const grn_material m = {193e9, 0.3, 1e-320}; J_WITH(o.chain[1].material = &m) return j_add(fx, o);) \
+    X(M, add_law_future, "grn_junction_add: law vtable abi_version ABI + 1", GRN_EVERSION, ERR_NET, J_WITH(o.chain[1].law = future_law()) return j_add(fx, o);) \
+    X(M, add_overlap, "grn_junction_add: branches at 20 and -20 overlap", GRN_EDOMAIN, ERR_NET, \
+      J_WITH(o.angle_deg[0] = 20.0; o.angle_deg[1] = -20.0) return j_add(fx, o);) \
+    X(M, add_overlap_mc, "grn_junction_add: a branch at 170 deg overlaps the MC", GRN_EDOMAIN, ERR_NET, \
+      J_WITH(o.angle_deg[0] = 170.0) return j_add(fx, o);) \
+    X(M, add_same_angle, "grn_junction_add: two branches at 40", GRN_EDOMAIN, ERR_NET, J_WITH(o.angle_deg[1] = 40.0) return j_add(fx, o);) \
+    X(M, add_prefix_long, "grn_junction_add: a prefix of 70 bytes", GRN_EINVAL, ERR_NET, \
+      J_WITH(o.prefix = "0123456789012345678901234567890123456789012345678901234567890123456789") return j_add(fx, o);) \
+    X(M, add_region_in_use, "grn_junction_add: a second star with the same region names", GRN_EINVAL, ERR_NET, \
+      const grn_junction_options o = small_star(); grn_junction_layout l = GRN_JUNCTION_LAYOUT_INIT; \
+      grn_network *net = NULL; int rc = grn_network_create(&net); if (rc == GRN_OK) rc = grn_junction_add(net, &o, &l); \
+      if (rc == GRN_OK) rc = grn_junction_add(net, &o, &fx->out.jlayout); \
+      grn_network_set_error(fx->net, rc, "%s", grn_network_last_error(net)); grn_network_destroy(net); return rc;) \
+    X(M, cascade_net_null, "grn_cascade_add: net NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_cascade_options o = small_cascade(); return grn_cascade_add(NULL, &o, &fx->out.clayout);) \
+    X(M, cascade_layout_null, "grn_cascade_add: layout NULL", GRN_EINVAL, ERR_NET, \
+      const grn_cascade_options o = small_cascade(); return grn_cascade_add(fx->net, &o, NULL);) \
+    X(M, cascade_size, "grn_cascade_add: opts struct_size 0", GRN_EVERSION, ERR_NET, C_WITH(o.struct_size = 0) return c_add(fx, o);) \
+    X(M, cascade_stage_size, "grn_cascade_add: junction 2 struct_size 0", GRN_EVERSION, ERR_NET, \
+      C_WITH(o.junction[1].struct_size = 0) return c_add(fx, o);) \
+    X(M, cascade_layout_size, "grn_cascade_add: layout struct_size 0", GRN_EVERSION, ERR_NET, \
+      const grn_cascade_options o = small_cascade(); fx->out.clayout.struct_size = 0; \
+      const int rc = grn_cascade_add(fx->net, &o, &fx->out.clayout); fx->out.clayout.struct_size = sizeof fx->out.clayout; return rc;) \
+    X(M, cascade_zero, "grn_cascade_add: 0 junctions", GRN_EINVAL, ERR_NET, C_WITH(o.n_junctions = 0) return c_add(fx, o);) \
+    X(M, cascade_nine, "grn_cascade_add: 9 junctions", GRN_EINVAL, ERR_NET, C_WITH(o.n_junctions = 9) return c_add(fx, o);) \
+    X(M, cascade_link_zero, "grn_cascade_add: link 0", GRN_EINVAL, ERR_NET, C_WITH(o.link[0] = 0) return c_add(fx, o);) \
+    X(M, cascade_link_three, "grn_cascade_add: link 3 of 2 branches", GRN_EINVAL, ERR_NET, C_WITH(o.link[0] = 3) return c_add(fx, o);) \
+    X(M, cascade_angle, "grn_cascade_add: junction 2 angle NaN", GRN_EINVAL, ERR_NET, C_WITH(o.junction[1].angle_deg[0] = NAN) return c_add(fx, o);) \
+    X(M, cascade_cross, "grn_cascade_add: junction 2's branch back across junction 1's", GRN_EDOMAIN, ERR_NET, \
+      C_WITH(o.junction[1].angle_deg[1] = -150.0; o.junction[1].angle_deg[0] = 30.0) return c_add(fx, o);)
+
+MODULE_TEST(JUNCTION, valid_junction)
 
 /* ------------------------------------------------------------------------ */
 /* scene.h                                                                  */
@@ -2634,6 +2791,7 @@ int main(void)
         cmocka_unit_test(test_INTEGRATOR), cmocka_unit_test(test_SIM),
         cmocka_unit_test(test_PROBE),      cmocka_unit_test(test_QP),
         cmocka_unit_test(test_YJUNCTION),  cmocka_unit_test(test_SCENE),
+        cmocka_unit_test(test_JUNCTION),
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
