@@ -158,13 +158,17 @@ static int read_star(const grn_quasiparticle_star *s, qp_star *q)
     if (s->n_branches < 1 || s->n_branches > GRN_QUASIPARTICLE_MAX_BRANCHES)
         return GRN_EINVAL;
     q->n = s->n_branches + 1;
+    double largest = 0.0;
     for (unsigned c = 0; c < q->n; c++) {
         if (!isfinite(s->mass[c]))
             return GRN_EINVAL;
         if (!(s->mass[c] > 0.0))
             return GRN_EDOMAIN;
-        q->m[c] = s->mass[c];
+        largest = fmax(largest, s->mass[c]);
     }
+    /* only mass ratios enter: scale to at most 1, so that no sum overflows */
+    for (unsigned c = 0; c < q->n; c++)
+        q->m[c] = s->mass[c] / largest;
     /* the MC runs into the junction along +x: its outward axis is -x */
     q->e[0][0] = -1.0;
     q->e[0][1] = 0.0;

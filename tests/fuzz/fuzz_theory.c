@@ -98,6 +98,65 @@ static void check_evaluate(fuzz_input *in, double alpha, unsigned n_branches, do
         check_theory_result(&res, alpha);
 }
 
+
+/* A fuzzed star: angles in and beyond (-180, 180), masses near 1 or anything. */
+static void fuzz_star(fuzz_input *in, grn_quasiparticle_star *s)
+{
+    grn_quasiparticle_star d = GRN_QUASIPARTICLE_STAR_INIT;
+    *s = d;
+    s->n_branches = fuzz_byte(in) % (GRN_QUASIPARTICLE_MAX_BRANCHES + 2);
+    for (unsigned k = 0; k < GRN_QUASIPARTICLE_MAX_BRANCHES; k++)
+        s->angle_deg[k] = (fuzz_byte(in) & 3) ? -179.0 + 358.0 * fuzz_byte(in) / 255.0
+                                              : fuzz_double(in, 90.0);
+    for (unsigned c = 0; c <= GRN_QUASIPARTICLE_MAX_BRANCHES; c++)
+        s->mass[c] = (fuzz_byte(in) & 3) ? fuzz_near(in, 1.0) : fuzz_double(in, 1.0);
+    if (fuzz_byte(in) == 7)
+        s->struct_size = 8;
+}
+
+/* Star partitions: documented statuses, nothing written on failure, shares
+ * in [0, 1] summing to 1, and the mirror image (angles negated) the same. */
+static void check_star_partition(fuzz_input *in)
+{
+    grn_quasiparticle_star s;
+    fuzz_star(in, &s);
+    const grn_quasiparticle_launch launch = (grn_quasiparticle_launch)(fuzz_byte(in) % 4);
+    const unsigned branch = fuzz_byte(in) % (GRN_QUASIPARTICLE_MAX_BRANCHES + 2);
+    grn_quasiparticle_partition p = GRN_QUASIPARTICLE_PARTITION_INIT, untouched;
+    memcpy(&untouched, &p, sizeof p);
+    int rc = grn_quasiparticle_star_partition(&s, launch, branch, &p);
+    FUZZ_EXPECT("grn_quasiparticle_star_partition", rc, GRN_OK, GRN_EINVAL, GRN_EDOMAIN,
+                GRN_EVERSION);
+    if (rc != GRN_OK) {
+        if (!fuzz_same_bytes(&p, &untouched, sizeof p))
+            fuzz_fail("grn_quasiparticle_star_partition wrote *out on failure");
+        return;
+    }
+    double sum = 0.0;
+    for (unsigned c = 0; c < p.n_chains; c++) {
+        if (!(p.gamma[c] >= 0.0 && p.gamma[c] <= 1.0 + 1e-9))
+            fuzz_fail("star partition: gamma[%u] = %.17g", c, p.gamma[c]);
+        sum += p.gamma[c];
+    }
+    /* every share is formed from the same computed a_k, M_s and p, for which the
+     * energy identity holds exactly: the sum is 1 to the rounding of O(1) terms */
+    if (!(fabs(sum - 1.0) <= 1e-12) || !(fabs(p.gamma_t + p.gamma_r - 1.0) <= 1e-12))
+        fuzz_fail("star partition: shares sum to %.17g, gamma_t + gamma_r = %.17g", sum,
+                  p.gamma_t + p.gamma_r);
+    if (!(p.beta > 0.0) || !(p.participating > 0.0 && p.participating <= 1.0 + 1e-9))
+        fuzz_fail("star partition: beta %.17g, participating %.17g", p.beta, p.participating);
+    grn_quasiparticle_star m = s;
+    for (unsigned k = 0; k < s.n_branches; k++)
+        m.angle_deg[k] = -s.angle_deg[k];
+    grn_quasiparticle_partition q = GRN_QUASIPARTICLE_PARTITION_INIT;
+    if (grn_quasiparticle_star_partition(&m, launch, branch, &q) != GRN_OK)
+        fuzz_fail("star partition: the mirror image was refused");
+    for (unsigned c = 0; c < p.n_chains; c++)
+        if (!(q.gamma[c] == p.gamma[c]))
+            fuzz_fail("star partition: mirror image gamma[%u] %.17g, not %.17g", c, q.gamma[c],
+                      p.gamma[c]);
+}
+
 void fuzz_quasiparticle(fuzz_input *in)
 {
     double alpha = (fuzz_byte(in) & 1) ? fuzz_double(in, 0.8) : fuzz_near(in, 0.8);
@@ -113,6 +172,7 @@ void fuzz_quasiparticle(fuzz_input *in)
     check_collision_transfer(beta);
     check_gammas(beta);
     check_evaluate(in, alpha, n_branches, mass_ratio);
+    check_star_partition(in);
 }
 
 static void check_model(const grn_stepsize_model *m)

@@ -11,7 +11,9 @@
 /**
  * Mass factor, collision transfer, gamma_T and gamma_R, evaluate: documented
  * statuses, nothing written on failure, results in their documented ranges,
- * T(beta) = T(1/beta) and gamma_T + gamma_R = 1.
+ * T(beta) = T(1/beta) and gamma_T + gamma_R = 1; star partitions
+ * (grn_quasiparticle_star_partition()): shares in [0, 1] summing to 1 and
+ * mirror images (angles negated) giving the same shares.
  */
 void fuzz_quasiparticle(fuzz_input *in);
 
