@@ -161,6 +161,68 @@ static void test_hand_cases(void **state)
     assert_true(s.inactive & (1u << 1));
 }
 
+
+/* ---- a Y from the conservation laws alone ------------------------------------------- */
+
+static double cross(const double a[2], const double b[2]) { return a[0] * b[1] - a[1] * b[0]; }
+
+/* One collision at a massless junction of three chains, solved directly:
+ * the balance J0 e0 + J1 e1 + J2 e2 = 0 has the null vector
+ * (e1 x e2, e2 x e0, e0 x e1); energy fixes its magnitude. w: outward
+ * velocities before; out: after. */
+static void y_collision(double e[3][2], const double m[3], const double w[3], double out[3])
+{
+    const double nv[3] = {cross(e[1], e[2]), cross(e[2], e[0]), cross(e[0], e[1])};
+    double num = 0.0, den = 0.0;
+    for (int c = 0; c < 3; c++) {
+        num += w[c] * nv[c];
+        den += nv[c] * nv[c] / m[c];
+    }
+    const double lambda = -2.0 * num / den;
+    for (int c = 0; c < 3; c++) {
+        assert_true(lambda * nv[c] >= -1e-12); /* every contact pushes */
+        out[c] = w[c] + lambda * nv[c] / m[c];
+    }
+}
+
+static void test_y_from_conservation_laws(void **state)
+{
+    (void)state;
+    /* Ys whose "+" is light (a single collision) and any "-" */
+    const double ys[][5] = {{40.0, -70.0, 1.0, 1.0, 1.0},  {60.0, -60.0, 1.0, 1.0, 2.0},
+                            {50.0, -80.0, 1.0, 0.7, 1.3},  {65.0, -35.0, 2.0, 1.0, 1.0},
+                            {75.0, -45.0, 1.0, 0.5, 0.8}};
+    for (size_t y = 0; y < sizeof ys / sizeof ys[0]; y++) {
+        const double *v = ys[y];
+        const double angles[] = {v[0], v[1]}, masses[] = {v[2], v[3], v[4]};
+        const grn_quasiparticle_star s = star_of(2, angles, masses);
+        double e[3][2] = {{-1.0, 0.0}};
+        for (int k = 1; k < 3; k++) {
+            e[k][0] = cos(angles[k - 1] * PI / 180.0);
+            e[k][1] = sin(angles[k - 1] * PI / 180.0);
+        }
+        const grn_quasiparticle_partition plus = partition(&s, GRN_QUASIPARTICLE_PLUS, 0);
+        assert_true(plus.beta < 1.0);
+        const double w_plus[3] = {0.0, -1.0, -1.0};
+        double after[3];
+        y_collision(e, masses, w_plus, after);
+        const double e_in = 0.5 * (masses[1] + masses[2]);
+        for (int c = 0; c < 3; c++)
+            assert_near(plus.gamma[c], 0.5 * masses[c] * after[c] * after[c] / e_in, TOL);
+        const grn_quasiparticle_partition minus = partition(&s, GRN_QUASIPARTICLE_MINUS, 0);
+        const double w_minus[3] = {-1.0, 0.0, 0.0};
+        y_collision(e, masses, w_minus, after);
+        const double e1 = 0.5 * masses[1] * after[1] * after[1],
+                     e2 = 0.5 * masses[2] * after[2] * after[2];
+        /* one collision splits in the ratio of the model's shares */
+        assert_near(minus.gamma[1] / minus.gamma_t, e1 / (e1 + e2), TOL);
+        if (minus.beta < 1.0) /* light: a single collision is all there is */
+            assert_near(minus.gamma_t, (e1 + e2) / (0.5 * masses[0]), TOL);
+        else /* heavy: the MC's particle still moves in after it, as the model's rule says */
+            assert_true(after[0] < 0.0);
+    }
+}
+
 /* ---- symmetry and energy -------------------------------------------------------------- */
 
 /* A deterministic spread of stars: angles in (-180, 180), masses in [0.25, 4]. */
@@ -271,6 +333,7 @@ int main(void)
         cmocka_unit_test(test_symmetric_y_reduces),
         cmocka_unit_test(test_one_branch_at_zero_is_a_straight_chain),
         cmocka_unit_test(test_hand_cases),
+        cmocka_unit_test(test_y_from_conservation_laws),
         cmocka_unit_test(test_mirror_and_energy),
         cmocka_unit_test(test_refusals),
     };
