@@ -232,7 +232,7 @@ static int plan_chain(grn_network *net, plan *p, planned_junction *J, size_t sta
         return grn_network_set_error(net, GRN_EINVAL, "too many chains");
     planned_chain *c = &p->chain[p->n_chains];
     memset(c, 0, sizeof *c);
-    char name[16];
+    char name[24];
     if (index == 0)
         snprintf(name, sizeof name, "MC");
     else
@@ -543,7 +543,7 @@ int grn_cascade_add(grn_network *net, const grn_cascade_options *opts, grn_casca
     memcpy(pl->link, o->link, sizeof pl->link);
     int rc = GRN_OK;
     for (size_t s = 0; s < o->n_junctions && rc == GRN_OK; s++) {
-        char prefix[16];
+        char prefix[24];
         snprintf(prefix, sizeof prefix, "J%zu.", s + 1);
         rc = check_junction_struct(net, &o->junction[s], s);
         if (rc == GRN_OK)
