@@ -4,6 +4,7 @@
 
 #include "granular/sim.h"
 #include "internal.h"
+#include "observe.h"
 
 /* Contacts are evaluated in blocks of this many, so overlaps and forces stay
  * in a small buffer in cache and each block costs one law call. */
@@ -128,16 +129,6 @@ typedef struct grn__drive {
     double work, power; /* work done on the grains since the reference; power now */
 } grn__drive;
 
-/* A callback run after every `stride` steps (trace probes), and one run
- * when the state is set from outside (grn_sim_reset(), the setters). */
-typedef struct grn__observer {
-    int (*fn)(void *ctx, const grn_sim *sim);
-    void (*restart)(void *ctx, const grn_sim *sim); /* NULL: nothing to do */
-    void (*destroy)(void *ctx); /* called when the simulation is destroyed */
-    void *ctx;
-    size_t stride, countdown;
-} grn__observer;
-
 struct grn_sim {
     grn_model model;
     double dt;
@@ -248,8 +239,8 @@ struct grn_sim {
     unsigned settle_countdown;     /* steps to the next look for sleepers */
     int carve_pending;             /* the next look splits windows (sleep.c) */
 
-    grn__observer *observers;
-    size_t n_observers, cap_observers;
+    grn__observers observers; /* observe.c */
+    int stop_requested;        /* an observer asked to end the stepping call */
 
     /* loads and drivers (sim.c): a loaded or driven dof is restless and
      * never sleeps; f_ext holds each dof's constant external force, from
@@ -309,11 +300,23 @@ static inline void grn__planar_rest(const grn_sim *s, const grn__run *r, size_t 
     *sy = *L * s->normal[2 * c + 1];
 }
 
-/* Attach / detach an observer. */
+/* Attach / detach an internal observer (the Y scene's sampler). */
 int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
                           void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
                           void *ctx, size_t stride);
 void grn__sim_remove_observer(grn_sim *sim, const void *ctx);
+
+/* Stepping for modules of the core (events.c): set up for the current
+ * state (GRN_OK or a status with the message set), one step of h, and the
+ * end of a stepping call (sleeping grains brought up to date, checks). */
+int grn__sim_begin(grn_sim *sim);
+int grn__sim_step_once(grn_sim *sim, double h);
+int grn__sim_end(grn_sim *sim, int rc);
+
+/* Accelerations at the current state into a (n_dof): 0 for the dofs of
+ * sleeping and kinematic grains. Leaves the force kernel's own record of
+ * its last evaluation as it was. GRN_OK or a driver's failure. */
+int grn__sim_accel_now(grn_sim *sim, double *a);
 
 /* Mark the simulation unstable, with a message naming the step and the first
  * grain whose state is not finite (if any). Returns GRN_EUNSTABLE. */

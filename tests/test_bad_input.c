@@ -348,6 +348,22 @@ static void fill_outputs(outputs *o)
     o->ssmodel.struct_size = sizeof o->ssmodel;
 }
 
+static int observer_does_nothing(void *ctx, const grn_sim *sim)
+{
+    (void)ctx;
+    (void)sim;
+    return GRN_OK;
+}
+
+/* An observer spec with the given stride. */
+static grn_observer observer_spec(size_t stride)
+{
+    grn_observer o = GRN_OBSERVER_INIT;
+    o.step = observer_does_nothing;
+    o.stride = stride;
+    return o;
+}
+
 static void fixture_build(fixture *fx)
 {
     memset(fx, 0, sizeof *fx);
@@ -1438,6 +1454,27 @@ static int valid_sim(fixture *fx)
     X(M, integrator_out_null, "grn_sim_integrator: type NULL", GRN_EINVAL, ERR_NONE, return grn_sim_integrator(fx->sim, NULL);) \
     X(M, stats_null, "grn_sim_stats: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(NULL, &fx->out.stats);) \
     X(M, stats_out_null, "grn_sim_stats: stats NULL", GRN_EINVAL, ERR_NONE, return grn_sim_stats(fx->sim, NULL);) \
+    X(M, add_observer_null, "grn_sim_add_observer: sim NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_observer o = observer_spec(1); return grn_sim_add_observer(NULL, &o, NULL);) \
+    X(M, add_observer_spec_null, "grn_sim_add_observer: observer NULL", GRN_EINVAL, ERR_SIM, \
+      return grn_sim_add_observer(fx->sim, NULL, NULL);) \
+    X(M, add_observer_no_step, "grn_sim_add_observer: no step callback", GRN_EINVAL, ERR_SIM, \
+      grn_observer o = observer_spec(1); o.step = NULL; return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, add_observer_stride0, "grn_sim_add_observer: stride 0", GRN_EINVAL, ERR_SIM, \
+      const grn_observer o = observer_spec(0); return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, add_observer_size, "grn_sim_add_observer: struct_size of a newer library", GRN_EVERSION, ERR_SIM, \
+      grn_observer o = observer_spec(1); o.struct_size += 8; return grn_sim_add_observer(fx->sim, &o, NULL);) \
+    X(M, remove_observer_null, "grn_sim_remove_observer: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_remove_observer(NULL, 0);) \
+    X(M, remove_observer_none, "grn_sim_remove_observer: no observer 12345", GRN_ERANGE, ERR_SIM, \
+      return grn_sim_remove_observer(fx->sim, 12345);) \
+    X(M, contact_count_null, "grn_sim_contact_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(NULL, &fx->out.z[0]);) \
+    X(M, contact_count_out_null, "grn_sim_contact_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(fx->sim, NULL);) \
+    X(M, contact_null, "grn_sim_contact: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact(NULL, 0, NULL, NULL, &fx->out.d[0]);) \
+    X(M, contact_range, "grn_sim_contact: contact 5 of 5", GRN_ERANGE, ERR_NONE, \
+      return grn_sim_contact(fx->sim, CHAIN_N - 1, &fx->out.z[0], &fx->out.z[1], &fx->out.d[0]);) \
+    X(M, state_view_null, "grn_sim_state_view: sim NULL", GRN_EINVAL, ERR_NONE, \
+      grn_state_view v; return grn_sim_state_view(NULL, &v);) \
+    X(M, state_view_out_null, "grn_sim_state_view: view NULL", GRN_EINVAL, ERR_NONE, return grn_sim_state_view(fx->sim, NULL);) \
     X(M, grain_null, "grn_sim_grain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_grain(NULL, 0, NULL, NULL, NULL);) \
     X(M, grain_range, "grn_sim_grain: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_grain(fx->sim, CHAIN_N, NULL, NULL, NULL);) \
     X(M, chain_count_null, "grn_sim_chain_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(NULL, &fx->out.z[0]);) \
@@ -1500,6 +1537,38 @@ static int valid_sim(fixture *fx)
     X(M, advance_inf, "grn_sim_advance_to: t_end +inf", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, INFINITY);) \
     X(M, advance_past, "grn_sim_advance_to: t_end before the current time", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, 1e-10);) \
     X(M, advance_neg, "grn_sim_advance_to: t_end -1", GRN_EINVAL, ERR_SIM, return grn_sim_advance_to(fx->sim, -1.0);) \
+    X(M, event_null, "grn_sim_advance_to_event: sim NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_event ev = GRN_EVENT_INIT; grn_event_hit hit; return grn_sim_advance_to_event(NULL, 1, &ev, 1.0, &hit);) \
+    X(M, event_none, "grn_sim_advance_to_event: no events", GRN_EINVAL, ERR_SIM, \
+      grn_event_hit hit; return grn_sim_advance_to_event(fx->sim, 0, NULL, 1.0, &hit);) \
+    X(M, event_hit_null, "grn_sim_advance_to_event: hit NULL", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, NULL);) \
+    X(M, event_size, "grn_sim_advance_to_event: struct_size of a newer library", GRN_EVERSION, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.struct_size += 8; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_kind, "grn_sim_advance_to_event: kind 99", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = (grn_event_kind)99; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_user_no_fn, "grn_sim_advance_to_event: user event without its function", GRN_EINVAL, ERR_SIM, \
+      const grn_event ev = GRN_EVENT_INIT; grn_event_hit hit; return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_grain_range, "grn_sim_advance_to_event: speed maximum of grain 6", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; ev.index = CHAIN_N; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_contact_range, "grn_sim_advance_to_event: contact 5 of 5 closing", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_CONTACT_CLOSES; ev.index = CHAIN_N - 1; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_region_range, "grn_sim_advance_to_event: region 1 of 1", GRN_ERANGE, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.index = 1; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_level_nan, "grn_sim_advance_to_event: level NaN", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.level = NAN; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_direction, "grn_sim_advance_to_event: direction 2", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_REGION_ENERGY; ev.direction = 2; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1.0, &hit);) \
+    X(M, event_past, "grn_sim_advance_to_event: t_limit before the current time", GRN_EINVAL, ERR_SIM, \
+      grn_event ev = GRN_EVENT_INIT; ev.kind = GRN_EVENT_SPEED_MAX; grn_event_hit hit; \
+      return grn_sim_advance_to_event(fx->sim, 1, &ev, 1e-10, &hit);) \
     X(M, peak_null, "grn_sim_advance_to_peak: sim NULL", GRN_EINVAL, ERR_NONE, \
       return grn_sim_advance_to_peak(NULL, 0, 1e-3, &fx->out.d[0], &fx->out.d[1]);) \
     X(M, peak_range, "grn_sim_advance_to_peak: g = 6", GRN_ERANGE, ERR_SIM, \
