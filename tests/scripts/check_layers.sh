@@ -12,7 +12,7 @@ set -euo pipefail
 src=$(canonical "$1")/src
 # The layer modules: probes that observe, event search on the observer,
 # measurements, builders, launches.
-layers="trace.c peak.c"
+layers="trace.c peak.c junction.c"
 state_headers='(sim_internal|network_internal|yjunction_internal|kernel|sleep|loads|observe|integrator_internal|integrator_symplectic|hubs)\.h'
 
 found=0
