@@ -461,6 +461,55 @@ static void test_cascade_layout(void **state)
     grn_network_destroy(net);
 }
 
+
+/* Until the wave reaches the second junction, a cascade's first junction
+ * is a single star: a strike on the MC puts the same energies into J1's
+ * chains as into the star's, to round-off (the networks differ only beyond
+ * the link's far end, where every grain is still at rest and the contact
+ * with junction 2 is still open). */
+static void test_cascade_first_junction_is_a_star(void **state)
+{
+    (void)state;
+    grn_cascade_options co = GRN_CASCADE_OPTIONS_INIT;
+    for (int s = 0; s < 2; s++)
+        for (int c = 0; c < 3; c++)
+            co.junction[s].chain[c].n = 20;
+    grn_network *cnet = new_net(), *snet = new_net();
+    grn_cascade_layout cl = GRN_CASCADE_LAYOUT_INIT;
+    grn_junction_layout sl = GRN_JUNCTION_LAYOUT_INIT;
+    assert_int_equal(grn_cascade_add(cnet, &co, &cl), GRN_OK);
+    assert_int_equal(grn_junction_add(snet, &co.junction[0], &sl), GRN_OK);
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.dt = 1e-8; /* tau / 640 for SI steel at 1 m/s */
+    grn_sim *cs = NULL, *ss = NULL;
+    assert_int_equal(grn_sim_create(&cs, cnet, &so), GRN_OK);
+    assert_int_equal(grn_sim_create(&ss, snet, &so), GRN_OK);
+    assert_int_equal(grn_sim_strike_chain(cs, cl.junction[0].chain[0], 1.0), GRN_OK);
+    assert_int_equal(grn_sim_strike_chain(ss, sl.chain[0], 1.0), GRN_OK);
+    /* 35 tau: past junction 1 (about 24 tau away), short of junction 2 (about 48 tau) */
+    const double t = 2.24e-4, e0 = 0.5 * TU_MASS;
+    assert_int_equal(grn_sim_advance_to(cs, t), GRN_OK);
+    assert_int_equal(grn_sim_advance_to(ss, t), GRN_OK);
+    for (int c = 0; c < 3; c++) {
+        double ec, es;
+        assert_int_equal(grn_probe_region_energy(cs, cl.junction[0].region[c], &ec), GRN_OK);
+        assert_int_equal(grn_probe_region_energy(ss, sl.region[c], &es), GRN_OK);
+        assert_true(es > 1e-3 * e0 || c == 0); /* the wave crossed junction 1 */
+        assert_near(ec, es, 1e-12 * e0);
+    }
+    double e2;
+    assert_int_equal(grn_probe_region_energy(cs, cl.junction[1].junction_region, &e2), GRN_OK);
+    assert_true(e2 < 1e-12 * e0); /* nothing reached junction 2 yet */
+    /* later the cascade's B1 loses energy to junction 2 and the star's does not */
+    assert_int_equal(grn_sim_advance_to(cs, 5.0 * t), GRN_OK);
+    assert_int_equal(grn_probe_region_energy(cs, cl.junction[1].region[1], &e2), GRN_OK);
+    assert_true(e2 > 1e-3 * e0);
+    grn_sim_destroy(cs);
+    grn_sim_destroy(ss);
+    grn_network_destroy(cnet);
+    grn_network_destroy(snet);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -471,6 +520,7 @@ int main(void)
         cmocka_unit_test(test_impossible_geometry_refused),
         cmocka_unit_test(test_crossing_chains_refused),
         cmocka_unit_test(test_cascade_layout),
+        cmocka_unit_test(test_cascade_first_junction_is_a_star),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
