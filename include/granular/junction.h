@@ -153,7 +153,8 @@ typedef struct grn_junction_layout {
  * a grn_chain_add() chain attached to the junction grain, its grain 1 at
  * the distance r_J + r_chain from the junction's centre; then regions
  * PREFIX "MC", PREFIX "B1" ... (each chain's grains 1..n) and PREFIX
- * "junction". Chains are added in the order MC, B1, B2, ...
+ * "junction". Chains are added in the order MC, B1, B2, ... Grains that
+ * were in the network before the call are not checked for overlaps.
  *
  * Validation, each with a message: NULL net (GRN_EINVAL, no message) or
  * layout (GRN_EINVAL); struct_size of opts or layout (GRN_EVERSION);
