@@ -14,6 +14,7 @@
 
 #include <granular/granular.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -53,7 +54,7 @@ static void check_unit_axis(const char *what, const double axis[2], int allow_ze
 /* NULL, empty, the longest accepted (63 characters), one too long, or a few short names. */
 static const char *fuzz_name(fuzz_input *in, char buf[NAME_SIZE])
 {
-    switch (fuzz_byte(in) % 10) {
+    switch (fuzz_byte(in) % 11) {
     case 0: return NULL;
     case 1: return "";
     case 2:
@@ -343,6 +344,85 @@ static void op_add_yjunction(fuzz_input *in, grn_network *net, const network_cou
         fuzz_fail("grn_yjunction_add failed (%s) but changed the network", grn_status_name(rc));
 }
 
+
+/* What rounding the coordinates of two grains can do to their distance:
+ * 64 ulps of the larger coordinate (the network's own bare-touch rule). */
+static double coordinate_roundoff(const double a[2], const double b[2])
+{
+    const double big = fmax(fmax(fabs(a[0]), fabs(a[1])), fmax(fabs(b[0]), fabs(b[1])));
+    return 64.0 * DBL_EPSILON * big;
+}
+
+/* No two grains added by a star overlap (beyond round-off), and every
+ * chain's grain 1 touches the junction grain. */
+static void check_star_geometry(const grn_network *net, const network_counts *before,
+                                const grn_junction_layout *l)
+{
+    network_counts after = count_network(net);
+    for (size_t i = before->grains; i < after.grains; i++)
+        for (size_t j = i + 1; j < after.grains; j++) {
+            double ri, rj, pi[2], pj[2];
+            grn_network_grain(net, i, NULL, &ri, pi, NULL);
+            grn_network_grain(net, j, NULL, &rj, pj, NULL);
+            const double distance = hypot(pj[0] - pi[0], pj[1] - pi[1]);
+            if (distance < (ri + rj) * (1.0 - 1e-8) - coordinate_roundoff(pi, pj))
+                fuzz_fail("grn_junction_add laid grains %zu and %zu overlapping (%.17g < %.17g)",
+                          i, j, distance, ri + rj);
+        }
+    double rj, pj[2];
+    grn_network_grain(net, l->junction, NULL, &rj, pj, NULL);
+    for (size_t c = 0; c < l->n_chains; c++) {
+        double r, p[2];
+        grn_network_grain(net, l->near[c], NULL, &r, p, NULL);
+        const double distance = hypot(p[0] - pj[0], p[1] - pj[1]);
+        if (fabs(distance - (r + rj)) > 1e-9 * (r + rj) + coordinate_roundoff(p, pj))
+            fuzz_fail("grn_junction_add: chain %zu's grain 1 is %.17g from the junction, not %.17g",
+                      c, distance, r + rj);
+    }
+}
+
+static void op_add_junction(fuzz_input *in, grn_network *net, const network_counts *before)
+{
+    grn_junction_options opts = GRN_JUNCTION_OPTIONS_INIT;
+    opts.n_branches = fuzz_byte(in) % (GRN_JUNCTION_MAX_BRANCHES + 2);
+    const size_t used = opts.n_branches < GRN_JUNCTION_MAX_BRANCHES ? opts.n_branches
+                                                                    : GRN_JUNCTION_MAX_BRANCHES;
+    /* few bytes per chain, so that short inputs build stars too */
+    for (size_t k = 0; k < used; k++)
+        opts.angle_deg[k] = (fuzz_byte(in) & 7) ? -180.0 + 360.0 * fuzz_byte(in) / 255.0
+                                                : fuzz_double(in, 60.0);
+    for (size_t c = 0; c <= used; c++) {
+        const uint8_t what = fuzz_byte(in);
+        opts.chain[c].n = what == 255 ? 0 : 1 + what % 5;
+        if (what & 8)
+            opts.chain[c].diameter = fuzz_near(in, 5e-3);
+        if (what == 16)
+            opts.chain[c].mass = fuzz_double(in, 1e-3);
+        if (what == 32)
+            fuzz_any_law(in, &opts.chain[c].law);
+    }
+    if (fuzz_byte(in) & 1) {
+        opts.origin[0] = fuzz_near(in, 1.0);
+        opts.direction_deg = fuzz_double(in, 30.0);
+    }
+    opts.prefix = (fuzz_byte(in) & 1) ? "s." : NULL;
+    grn_junction_layout layout = GRN_JUNCTION_LAYOUT_INIT;
+    grn_junction_layout untouched;
+    memcpy(&untouched, &layout, sizeof untouched);
+    int rc = grn_junction_add(net, &opts, &layout);
+    FUZZ_EXPECT("grn_junction_add", rc, GRN_OK, GRN_EINVAL, GRN_EDOMAIN, GRN_EVERSION,
+                GRN_ENOMEM);
+    if (rc == GRN_OK) {
+        check_star_geometry(net, before, &layout);
+        return;
+    }
+    network_counts after = count_network(net);
+    if (!fuzz_same_bytes(&layout, &untouched, sizeof layout))
+        fuzz_fail("grn_junction_add wrote *layout on failure");
+    if (!same_counts(&after, before))
+        fuzz_fail("grn_junction_add failed (%s) but changed the network", grn_status_name(rc));
+}
+
 static void run_briefly(grn_sim *sim, const grn_sim_options *opts, const network_counts *counts)
 {
     if (opts->model != GRN_MODEL_AXIAL && opts->model != GRN_MODEL_PLANAR)
@@ -384,7 +464,7 @@ static void op_simulate(fuzz_input *in, const grn_network *net, const network_co
 static void run_call(fuzz_input *in, grn_network *net)
 {
     network_counts before = count_network(net);
-    switch (fuzz_byte(in) % 10) {
+    switch (fuzz_byte(in) % 11) {
     case 0:
     case 1: op_add_chain(in, net, &before); break;
     case 2: op_add_grain(in, net); break;
@@ -394,6 +474,7 @@ static void run_call(fuzz_input *in, grn_network *net)
     case 6: op_eval_law(in); break;
     case 7: op_hertz_k(in); break;
     case 8: op_add_yjunction(in, net, &before); break;
+    case 9: op_add_junction(in, net, &before); break;
     default: op_simulate(in, net, &before); break;
     }
     const char *message = grn_network_last_error(net);
