@@ -1,9 +1,12 @@
 /*
  * ydiode: rectification of solitary waves by the symmetric Y-shaped chain.
- * Runs the measurement protocol (scene.h, docs/yjunction.md) over branch
- * angles and directions and compares with the quasi-particle theory.
+ * Measures the energy partition over branch angles and directions and
+ * compares with the quasi-particle theory: by default with the converged
+ * protocol (transmission.h, docs/transmission.md), with --protocol paper
+ * with the paper's (scene.h, docs/yjunction.md).
  *
- *   ydiode                       the paper's sweep: alpha = 30..85 step 5, "+" and "-"
+ *   ydiode                       the converged sweep: alpha = 30..85 step 5, "+" and "-"
+ *   ydiode --protocol paper      the paper's setting (N = 50, energies 75 tau after t0)
  *   ydiode --alpha 60 --direction single --model planar
  *   ydiode --csv > gamma.csv
  *
@@ -47,6 +50,12 @@
 #define DRIFT_WARN 1e-3      /* gamma_T still moving by more than this: "not settled" */
 #define CLEAN_WARN 1e-6      /* far-end or tail energy fraction worth a warning */
 #define AUTO_TARGET 1e-6     /* --dt auto: largest error of gamma_T */
+#define CLAIMED_ACCURACY 1e-5 /* the tables' 5 decimals and the converged tolerance */
+#define FAST_TARGET 5e-6     /* --fast: the advised step's error of gamma_T (a margin of 2) */
+#define EXIT_FLAGGED 3       /* the table is printed, but a row is flagged */
+#define CONVERGED_N_OUT 100  /* converged: grains of each output chain at the first try */
+#define CONVERGED_N_MAX 25600 /* converged: longest chain the growth goes to */
+#define GROWTH 4             /* converged: how much longer a spoiled run's chains get */
 
 enum { DIR_PLUS = 1, DIR_MINUS = 2, DIR_SINGLE = 4 };
 
@@ -66,7 +75,16 @@ typedef struct args {
     double settle; /* --settle: t_end - t0 in tau */
     int law;       /* LAW_HERTZ, LAW_TSUJI or LAW_KK */
     double e, A;   /* --e (tsuji's restitution), --A (kk's constant, s) */
+    int protocol;  /* PROTOCOL_CONVERGED or PROTOCOL_PAPER */
+    size_t n_out;  /* converged: output chain grains at the first try */
+    double cap;    /* converged: longest run after t0, tau */
+    int fast;      /* --fast: method and step from the library's advice */
+    int dt_given, integrator_given; /* --dt, --integrator on the command line */
+    int settle_given, converged_given; /* --settle; --cap, --n-out or --final-state */
+    int final_state; /* --final-state */
 } args;
+
+enum { PROTOCOL_CONVERGED, PROTOCOL_PAPER };
 
 enum { LAW_HERTZ, LAW_TSUJI, LAW_KK };
 static const char *const law_names[] = {"hertz", "tsuji", "kk"};
@@ -91,17 +109,21 @@ static void print_help(void)
     printf("usage: " PROG " [--alpha DEG | --sweep FROM:TO:STEP] [--direction plus|minus|both|single]\n"
            "              [--model axial|planar|auto] [--dt S|auto] [--integrator NAME] [--n N]\n"
            "              [--vimp V] [--k K] [--law hertz|tsuji|kk] [--e E] [--A SECONDS]\n"
+           "              [--protocol converged|paper] [--cap TAU] [--n-out N] [--fast]\n"
            "              [--settle TAU] [--threads N] [--shard K/N] [--dense]\n"
            "              [--csv] [--trace FILE] [--junction-trace FILE]\n"
            "Solitary waves through the symmetric Y-shaped granular chain, against the quasi-particle theory.\n"
            "\n"
-           "Runs the measurement protocol (docs/yjunction.md) on the Y of Liu et al. for each\n"
-           "branch angle and direction and prints how the incident wave's energy divides\n"
-           "between the chains, beside the quasi-particle theory. Without options: alpha =\n"
-           "30..85 step 5, both directions, model auto, the paper's scene (N = 50 grains per\n"
-           "chain, v_imp = 1 m/s, k = 1.58e11 N/m^1.5, velocity Verlet, dt = 1e-9 s).\n"
-           "\n"
-           "Options:\n"
+           "Measures, on the Y of Liu et al. for each branch angle and direction, how the\n"
+           "incident wave's energy divides between the chains, beside the quasi-particle\n"
+           "theory. Without options: alpha = 30..85 step 5, both directions, the converged\n"
+           "protocol (docs/transmission.md: each run until the partition is steady to 1e-5 of\n"
+           "E^I over 10 tau, chains long enough that nothing returns, the planar model), the\n"
+           "paper's grains (v_imp = 1 m/s, k = 1.58e11 N/m^1.5, velocity Verlet, dt = 1e-9 s).\n"
+           "--protocol paper: the paper's protocol (docs/yjunction.md: N = 50 grains per chain,\n"
+           "energies 75 tau after t0, model auto).\n"
+           "\n");
+    printf("Options:\n"
            "  --alpha DEG            one branch angle, degrees, 30 <= DEG < 90\n"
            "  --sweep FROM:TO:STEP   the angles FROM, FROM + STEP, ... up to TO, degrees\n"
            "                         (default 30:85:5)\n"
@@ -121,18 +143,29 @@ static void print_help(void)
            "                         damped laws of the same elastic part (docs/physics.md)\n"
            "  --e E                  tsuji: the restitution coefficient, 0 < E <= 1 (default 0.9)\n"
            "  --A SECONDS            kk: the dissipative constant A, s, >= 0 (default 1e-7)\n"
-           "  --settle TAU           measure the energies TAU time units tau after t0, > %g (the\n"
-           "                         drift window; default %g); longer windows need longer\n"
+           "  --protocol P           converged (default) or paper (above)\n"
+           "  --cap TAU              converged: the longest run after t0, in tau, > 10 (default\n"
+           "                         2000); a row not settled by then is marked\n"
+           "  --n-out N              converged: output chain grains at the first try, 2 to 25600\n"
+           "                         (default 100; --n sets the incident chains'); a run that\n"
+           "                         reaches a far end is repeated with chains 4 times longer\n"
+           "  --final-state          converged: after the table, the displacements and velocities\n"
+           "                         of J0, MC 1, TBC 1 and BBC 1 when each run ended\n"
+           "  --fast                 converged: the method and step the library advises for an\n"
+           "                         error of 5e-6 in gT (the header names them)\n"
+           "  --settle TAU           paper: measure the energies TAU time units tau after t0, > %g\n"
+           "                         (the drift window; default %g); longer windows need longer\n"
            "                         chains (--n) before waves return\n"
-           "  --threads N            measure N runs at once, 1 to %u (default 1)\n"
+           "  --threads N            paper: measure N runs at once, 1 to %u (default 1)\n"
            "  --shard K/N            run only the K-th of N equal slices of the runs (with --csv\n"
            "                         only slice 1 prints the header, so the slices' outputs\n"
            "                         concatenate into the whole table)\n"
            "  --dense                step every grain instead of letting grains at rest sleep\n"
            "                         (the same numbers to round-off, slower)\n"
            "  --csv                  print CSV, one row per run (columns: docs/yjunction.md)\n"
-           "  --trace FILE           write the velocities of TBC 15, BBC 15 and MC 15 against time\n"
-           "  --junction-trace FILE  write the displacements of the junction grain and its\n"
+           "  --trace FILE           paper: write the velocities of TBC 15, BBC 15 and MC 15\n"
+           "                         against time\n"
+           "  --junction-trace FILE  paper: write the displacements of the junction grain and its\n"
            "                         neighbours against time, and the gaps opening and closing\n"
            "  -h, --help             print this help and exit\n",
            AUTO_TARGET, MIN_GRAINS, MAX_GRAINS, GRN_SCENE_DRIFT_TAU, GRN_SCENE_SETTLE_TAU,
@@ -142,7 +175,8 @@ static void print_help(void)
            "  alpha                  branch angle to the main chain's axis, degrees\n"
            "  gT, gR, gJ             fractions of the incident energy E^I transmitted into the\n"
            "                         output chains, reflected into the struck chains and left\n"
-           "                         in the junction grain (* after gT: not settled)\n"
+           "                         in the junction grain (* after gT: not settled; ! after gT:\n"
+           "                         an energy error above the table's accuracy of 1e-5)\n"
            "  th, theory             the quasi-particle theory's value (n/a where it has none:\n"
            "                         the single scene)\n"
            "  gT-/gT+, eta           the rectification: the ratio of the two directions'\n"
@@ -152,7 +186,10 @@ static void print_help(void)
            "                         the partition was measured (the striker's tail included)\n"
            "  model                  the geometric model the numbers come from\n"
            "  MC, TBC, BBC           main chain, top and bottom branch chains\n"
-           "\n" CLI_HELP_EXIT_STATUS);
+           "\n" CLI_HELP_EXIT_STATUS
+           "  3   the table was printed, but a row is flagged: its energy error exceeds the\n"
+           "      table's accuracy (1e-5; '!' after gT), or a converged row did not settle\n"
+           "      ('*' after gT)\n");
 }
 
 static int alpha_in_range(double a)
@@ -292,8 +329,10 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         return grn_scene_model_find(val, &a->model) == GRN_OK
                    ? 0
                    : cli_bad_value(PROG, opt, val, "must be axial, planar or auto");
-    if (strcmp(opt, "--integrator") == 0)
+    if (strcmp(opt, "--integrator") == 0) {
+        a->integrator_given = 1;
         return parse_integrator(val, a);
+    }
     if (strcmp(opt, "--n") == 0) {
         char rule[160];
         snprintf(rule, sizeof rule,
@@ -305,13 +344,16 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
         return rc;
     }
     if (strcmp(opt, "--dt") == 0) {
+        a->dt_given = 1;
         a->dt_auto = strcmp(val, "auto") == 0;
         return a->dt_auto ? 0
                           : parse_positive(opt, val, "the time step must be a number of seconds "
                                                      "> 0, or auto", &a->dt);
     }
-    if (strcmp(opt, "--settle") == 0)
+    if (strcmp(opt, "--settle") == 0) {
+        a->settle_given = 1;
         return parse_settle(val, a);
+    }
     if (strcmp(opt, "--vimp") == 0)
         return parse_positive(opt, val, "the impact speed must be a number of m/s > 0", &a->vimp);
     if (strcmp(opt, "--k") == 0)
@@ -346,6 +388,30 @@ static int parse_valued(const char *opt, const char *val, args *a, int *have_ang
     }
     if (strcmp(opt, "--shard") == 0)
         return parse_shard(val, a);
+    if (strcmp(opt, "--protocol") == 0) {
+        if (strcmp(val, "converged") == 0 || strcmp(val, "paper") == 0) {
+            a->protocol = val[0] == 'p' ? PROTOCOL_PAPER : PROTOCOL_CONVERGED;
+            return 0;
+        }
+        return cli_bad_value(PROG, opt, val, "the protocol must be converged or paper");
+    }
+    if (strcmp(opt, "--n-out") == 0 || strcmp(opt, "--cap") == 0)
+        a->converged_given = 1;
+    if (strcmp(opt, "--n-out") == 0) {
+        rc = parse_count(opt, val, 2, CONVERGED_N_MAX,
+                         "output chain grains must be a whole number from 2 to 25600", &x);
+        if (rc == 0)
+            a->n_out = (size_t)x;
+        return rc;
+    }
+    if (strcmp(opt, "--cap") == 0) {
+        if (cli_number(val, &x) != 0 || !(x > GRN_TRANSMISSION_WINDOW_TAU) || !isfinite(x))
+            return cli_bad_value(PROG, opt, val,
+                                 "the cap must be a number of time units tau above the 10 tau "
+                                 "of the settling window");
+        a->cap = x;
+        return 0;
+    }
     /* --trace, --junction-trace */
     if (val[0] == '\0')
         return cli_bad_value(PROG, opt, val, "needs a file name");
@@ -374,6 +440,67 @@ static int advised_step(args *a)
     return cli_bad_value(PROG, "--dt", "auto", rule);
 }
 
+/* Force evaluations per step of a fixed-step method, counted on two grains
+ * in contact. */
+static double evals_per_step(const grn_integrator_type *type)
+{
+    grn_network *net = NULL;
+    grn_sim *sim = NULL;
+    grn_chain_spec spec = GRN_CHAIN_SPEC_INIT;
+    spec.n = 2;
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.integrator = type;
+    so.sleep = 0;
+    grn_integrator_stats st = {0, 0, 0};
+    int rc = grn_network_create(&net);
+    if (rc == GRN_OK)
+        rc = grn_chain_add(net, &spec, NULL);
+    if (rc == GRN_OK)
+        rc = grn_sim_create(&sim, net, &so);
+    if (rc == GRN_OK)
+        rc = grn_sim_strike_chain(sim, 0, 1.0);
+    if (rc == GRN_OK)
+        rc = grn_sim_step(sim, 16);
+    if (rc == GRN_OK)
+        rc = grn_sim_stats(sim, &st);
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return rc == GRN_OK && st.steps > 0 ? (double)st.force_evals / (double)st.steps : INFINITY;
+}
+
+/* --fast: of the fixed-step methods that let grains sleep (long chains stay
+ * cheap) and have the library's advice, the one
+ * with the fewest force evaluations per unit time at the step it advises
+ * for FAST_TARGET in gamma_T and CLAIMED_ACCURACY / 10 in the energy. */
+static int fast_choice(args *a)
+{
+    const grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    grn_force_law law;
+    double tau, best_cost = INFINITY;
+    int rc = grn_force_law_hertz(a->k, &law);
+    if (rc == GRN_OK)
+        rc = grn_stepsize_tau(&law, yo.mass, a->vimp, &tau);
+    for (size_t i = 0; rc == GRN_OK && i < grn_integrator_type_count(); i++) {
+        const grn_integrator_type *t;
+        double dt_gamma, dt_energy;
+        if (grn_integrator_type_at(i, &t) != GRN_OK || (t->flags & GRN_INTEGRATOR_ADAPTIVE) ||
+            !(t->flags & GRN_INTEGRATOR_SPARSE) ||
+            grn_stepsize_advise(t, GRN_STEPSIZE_TRANSMISSION, tau, FAST_TARGET, &dt_gamma) != GRN_OK ||
+            grn_stepsize_advise(t, GRN_STEPSIZE_ENERGY, tau, 0.1 * CLAIMED_ACCURACY, &dt_energy) !=
+                GRN_OK)
+            continue;
+        const double dt = fmin(dt_gamma, dt_energy), cost = evals_per_step(t) / dt;
+        if (cost < best_cost) {
+            best_cost = cost;
+            a->integrator = t;
+            a->dt = dt;
+        }
+    }
+    if (rc == GRN_OK && isfinite(best_cost))
+        return 0;
+    return cli_bad_value(PROG, "--fast", "", "the library has no step-size advice for this scene");
+}
+
 /* What the options that take a value (parse_valued()) need, or NULL for
  * any other argument. */
 static const char *value_needed(const char *opt)
@@ -395,6 +522,9 @@ static const char *value_needed(const char *opt)
                   {"--A", "a time in seconds >= 0"},
                   {"--threads", "a number of threads"},
                   {"--shard", "K/N"},
+                  {"--protocol", "converged or paper"},
+                  {"--n-out", "a number of grains per output chain"},
+                  {"--cap", "a number of time units tau"},
                   {"--trace", "a file name"},
                   {"--junction-trace", "a file name"}};
     for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
@@ -417,6 +547,14 @@ static int parse_args(int argc, char **argv, args *a)
             a->dense = 1;
             continue;
         }
+        if (strcmp(opt, "--fast") == 0) {
+            a->fast = 1;
+            continue;
+        }
+        if (strcmp(opt, "--final-state") == 0) {
+            a->final_state = a->converged_given = 1;
+            continue;
+        }
         if (cli_is_help(opt)) {
             print_help();
             return -1;
@@ -430,6 +568,24 @@ static int parse_args(int argc, char **argv, args *a)
         if (rc != 0)
             return rc;
     }
+    if (a->settle_given && a->protocol != PROTOCOL_PAPER)
+        return cli_bad_value(PROG, "--settle", "",
+                             "the fixed window belongs to the paper's protocol: give --protocol "
+                             "paper (the converged protocol settles on its own, --cap bounds it)");
+    if (a->protocol == PROTOCOL_CONVERGED && (a->trace || a->junction_trace || a->threads > 1))
+        return cli_bad_value(PROG, a->trace ? "--trace" : a->junction_trace ? "--junction-trace"
+                                                                              : "--threads",
+                             "", "traces and threads belong to the paper's protocol: give "
+                                 "--protocol paper");
+    if (a->converged_given && a->protocol == PROTOCOL_PAPER)
+        return cli_bad_value(PROG, "--protocol", "paper",
+                             "--cap, --n-out and --final-state belong to the converged protocol");
+    if (a->fast && (a->dt_given || a->integrator_given || a->protocol == PROTOCOL_PAPER))
+        return cli_bad_value(PROG, "--fast", "",
+                             "--fast chooses the method and the step of the converged protocol: "
+                             "give it without --dt, --integrator and --protocol paper");
+    if (a->fast)
+        return fast_choice(a);
     return a->dt_auto ? advised_step(a) : 0;
 }
 
@@ -440,6 +596,15 @@ typedef struct row {
     grn_yjunction_scene scene;
     grn_scene_result r;
     double gamma_t_theory, gamma_r_theory; /* NaN for the single-branch scene */
+    /* the converged protocol: its verdict, and the chains it needed */
+    int settled;
+    unsigned reasons;
+    double t_end_tau;
+    size_t n_incident, n_output;
+    int converged; /* 1: measured by the converged protocol */
+    /* converged: displacement (over d) and velocity (m/s) at t_end of J0, MC 1,
+     * TBC 1 and BBC 1 (--final-state) */
+    double final_u[4][2], final_v[4][2];
 } row;
 
 static int fail_run(const char *what, double alpha, grn_yjunction_scene scene, int rc,
@@ -755,6 +920,163 @@ static int measure_row(const args *a, row *w, const outputs *out)
     return status;
 }
 
+/* ---- the converged protocol (transmission.h) -------------------------------------------- */
+
+
+/* The model of a converged run: planar (exact) unless axial is asked for. */
+static grn_model converged_model(const args *a)
+{
+    return a->model == GRN_SCENE_MODEL_AXIAL ? GRN_MODEL_AXIAL : GRN_MODEL_PLANAR;
+}
+
+static int build_y_sized(const args *a, double alpha, size_t n_main, size_t n_branch,
+                         grn_network **net, grn_yjunction_layout *y)
+{
+    grn_yjunction_options yo = GRN_YJUNCTION_OPTIONS_INIT;
+    yo.alpha_deg = alpha;
+    yo.n_main = n_main;
+    yo.n_branch = n_branch;
+    int rc = make_law(a, &yo.law);
+    if (rc == GRN_OK)
+        rc = grn_network_create(net);
+    if (rc == GRN_OK)
+        rc = grn_yjunction_add(*net, &yo, y);
+    if (rc != GRN_OK)
+        fprintf(stderr, PROG ": alpha %g: building the Y: %s: %s\n", alpha, grn_strerror(rc),
+                *net ? grn_network_last_error(*net) : "");
+    return rc;
+}
+
+/* The transmission options of a Y's scene: its incident chains, its output
+ * chains as ports and grain 0 as the junction. */
+static grn_transmission_options converged_options(const args *a, const grn_yjunction_layout *y,
+                                                  grn_yjunction_scene scene)
+{
+    grn_yjunction_roles roles;
+    grn_yjunction_scene_roles(scene, &roles);
+    grn_transmission_options to = GRN_TRANSMISSION_OPTIONS_INIT;
+    to.n_incident = roles.n_incident;
+    for (size_t k = 0; k < roles.n_incident; k++)
+        to.incident[k] = y->chain[roles.incident[k]];
+    to.n_ports = roles.n_output;
+    for (size_t k = 0; k < roles.n_output; k++)
+        to.port[k] = y->region[roles.output[k]];
+    to.junction_region = y->junction_region;
+    to.vimp = a->vimp;
+    to.cap_tau = a->cap;
+    return to;
+}
+
+/* The scene result's fields the tables print, from a transmission result and
+ * the simulation at its end. */
+static void converged_fill(const args *a, grn_sim *sim, const grn_yjunction_layout *y,
+                           const grn_transmission_result *t, row *w)
+{
+    grn_yjunction_roles roles;
+    grn_yjunction_scene_roles(w->scene, &roles);
+    grn_scene_result *r = &w->r;
+    r->scene = w->scene;
+    grn_sim_model(sim, &r->model);
+    r->gamma_t = t->gamma_t;
+    r->gamma_r = t->gamma_r;
+    r->gamma_j = t->gamma_j;
+    r->e_incident = t->e_incident;
+    r->e_striker = 0.0;
+    for (size_t k = 0; k < roles.n_incident; k++)
+        r->e_striker += 0.5 * y->mass[roles.incident[k]] * a->vimp * a->vimp;
+    r->leading_fraction = t->e_incident / r->e_striker;
+    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
+        grn_probe_region_energy(sim, y->region[c], &r->e_chain[c]);
+    r->e_junction = t->gamma_j * t->e_incident;
+    r->energy_error = t->energy_error;
+    grn_sim_junction_displacement(sim, &r->junction_disp_over_d);
+    r->gamma_t_drift = t->drift;
+    r->approaching_fraction = t->approaching_fraction;
+    r->far_end_fraction = t->far_end_fraction;
+    r->tail_exchange = t->tail_exchange;
+    r->tau = t->tau;
+    r->t0 = t->t0;
+    r->t_end = t->t_end;
+    r->steps += t->steps;
+    r->cpu_s += t->cpu_s;
+    r->runs++;
+    const size_t grains[4] = {y->junction, y->first[GRN_YJUNCTION_MC], y->first[GRN_YJUNCTION_TBC],
+                              y->first[GRN_YJUNCTION_BBC]};
+    for (int k = 0; k < 4; k++) {
+        grn_sim_displacement(sim, grains[k], w->final_u[k]);
+        grn_sim_velocity(sim, grains[k], w->final_v[k]);
+        w->final_u[k][0] /= y->diameter;
+        w->final_u[k][1] /= y->diameter;
+    }
+    w->converged = 1;
+    w->settled = t->settled;
+    w->reasons = t->reasons;
+    w->t_end_tau = t->t_end_tau;
+}
+
+/* One converged measurement on a Y with incident chains of n_in grains and
+ * output chains of n_out. */
+static int converged_once(const args *a, row *w, size_t n_in, size_t n_out)
+{
+    const int minus = w->scene == GRN_YJUNCTION_MINUS, plus = w->scene == GRN_YJUNCTION_PLUS;
+    const size_t n_main = minus ? n_in : n_out, n_branch = plus ? n_in : n_out;
+    grn_network *net = NULL;
+    grn_yjunction_layout y = GRN_YJUNCTION_LAYOUT_INIT;
+    grn_sim *sim = NULL;
+    int rc = build_y_sized(a, w->alpha, n_main, n_branch, &net, &y);
+    if (rc != GRN_OK) {
+        grn_network_destroy(net);
+        return CLI_EXIT_FAILED;
+    }
+    grn_sim_options so = GRN_SIM_OPTIONS_INIT;
+    so.model = converged_model(a);
+    so.integrator = a->integrator;
+    so.dt = a->dt;
+    so.sleep = !a->dense;
+    rc = grn_sim_create(&sim, net, &so);
+    int status = 0;
+    if (rc != GRN_OK)
+        status = fail_run("creating the simulation", w->alpha, w->scene, rc, NULL);
+    grn_transmission_options to = converged_options(a, &y, w->scene);
+    grn_transmission_result t = GRN_TRANSMISSION_RESULT_INIT;
+    if (status == 0 && (rc = grn_transmission_measure(sim, net, &to, &t)) != GRN_OK) {
+        status = fail_run("the measurement", w->alpha, w->scene, rc, grn_sim_last_error(sim));
+        explain_failure(a, &y);
+    }
+    if (status == 0) {
+        converged_fill(a, sim, &y, &t, w);
+        w->n_incident = n_in;
+        w->n_output = n_out;
+    }
+    grn_sim_destroy(sim);
+    grn_network_destroy(net);
+    return status;
+}
+
+/* Converged: measure, and where a far end or the striker's tail spoiled the
+ * run before it settled, make the chains concerned GROWTH times longer and
+ * measure again (a wave needs about a tau per grain, so the next run may
+ * go GROWTH times further). */
+static int converged_row(const args *a, row *w)
+{
+    size_t n_in = a->n, n_out = a->n_out;
+    w->r.steps = 0;
+    w->r.cpu_s = 0.0;
+    w->r.runs = 0;
+    for (;;) {
+        int status = converged_once(a, w, n_in, n_out);
+        if (status != 0 || w->settled)
+            return status;
+        const int far = (w->reasons & GRN_TRANSMISSION_FAR_END) != 0;
+        const int tail = (w->reasons & GRN_TRANSMISSION_TAIL) != 0;
+        if ((!far && !tail) || (far && GROWTH * n_out > CONVERGED_N_MAX) ||
+            (tail && GROWTH * n_in > CONVERGED_N_MAX))
+            return 0;
+        n_out = far ? GROWTH * n_out : n_out;
+        n_in = tail ? GROWTH * n_in : n_in;
+    }
+}
+
 /* ---- output ---------------------------------------------------------------------------- */
 
 static const char *model_of(const row *w)
@@ -770,11 +1092,35 @@ static double dissipated_share(const grn_scene_result *r)
     return 1.0 - r->gamma_t - r->gamma_r - r->gamma_j;
 }
 
+/* A '*' after gamma_T when it had not settled. */
+static int unsettled(const grn_scene_result *r)
+{
+    return fabs(r->gamma_t_drift) > DRIFT_WARN || r->approaching_fraction > DRIFT_WARN;
+}
+
+
+static int row_unsettled(const row *w) { return w->converged ? !w->settled : unsettled(&w->r); }
+
+/* The reasons a converged row is not settled, joined by ';' ("" if none;
+ * "-" for the paper protocol, whose verdict has no reasons). */
+static const char *reason_list(const row *w, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s", w->converged ? "" : "-");
+    for (unsigned bit = 1; w->converged && bit <= GRN_TRANSMISSION_ENERGY_ERROR; bit <<= 1)
+        if (w->reasons & bit) {
+            size_t used = strlen(buf);
+            snprintf(buf + used, size - used, "%s%s", used ? ";" : "",
+                     grn_transmission_reason_name(bit));
+        }
+    return buf;
+}
+
 static void print_csv(const args *a, const row *rows, size_t n)
 {
     if (a->shard_k == 1)
         printf("alpha_deg,direction,model,integrator,dt_s,gamma_T,gamma_R,gamma_J,gamma_T_theory,"
-               "leading_fraction,energy_error,junction_disp_over_d,steps,cpu_s%s\n",
+               "leading_fraction,energy_error,junction_disp_over_d,steps,cpu_s%s,protocol,"
+               "settled,reasons,t_end_tau,n_incident,n_output\n",
                a->law != LAW_HERTZ ? ",gamma_D" : "");
     for (size_t k = 0; k < n; k++) {
         const row *w = &rows[k];
@@ -785,34 +1131,54 @@ static void print_csv(const args *a, const row *rows, size_t n)
                w->r.steps, w->r.cpu_s);
         if (a->law != LAW_HERTZ)
             printf(",%.9f", dissipated_share(&w->r));
-        printf("\n");
+        char reasons[128];
+        printf(",%s,%d,%s,%.2f,%zu,%zu\n", w->converged ? "converged" : "paper",
+               !row_unsettled(w), reason_list(w, reasons, sizeof reasons),
+               w->converged ? w->t_end_tau : (w->r.t_end - w->r.t0) / w->r.tau,
+               w->converged ? w->n_incident : a->n, w->converged ? w->n_output : a->n);
     }
 }
 
 static void print_header(const args *a, const row *first)
 {
     printf("Solitary waves through the symmetric Y-shaped chain (quasi-particle theory beside)\n");
-    printf("  N = %zu grains per chain, d = 5.0 mm, m = 0.517 g, k = %.4g N/m^1.5, "
-           "v_imp = %g m/s\n",
-           a->n, a->k, a->vimp);
+    if (a->protocol == PROTOCOL_CONVERGED)
+        printf("  converged protocol: energies once the partition is steady to %g of E^I over %g "
+               "tau\n  (at most %g tau after t0); incident chains of %zu grains, output chains "
+               "of %zu, made 4 times\n  longer where a far end or the striker's tail is reached; d = 5.0 mm, "
+               "m = 0.517 g,\n  k = %.4g N/m^1.5, v_imp = %g m/s\n",
+               GRN_TRANSMISSION_TOLERANCE, GRN_TRANSMISSION_WINDOW_TAU, a->cap, a->n, a->n_out,
+               a->k, a->vimp);
+    else
+        printf("  N = %zu grains per chain, d = 5.0 mm, m = 0.517 g, k = %.4g N/m^1.5, "
+               "v_imp = %g m/s\n",
+               a->n, a->k, a->vimp);
     if (a->law == LAW_TSUJI)
         printf("  damped contacts: Tsuji, restitution e = %g\n", a->e);
     else if (a->law == LAW_KK)
         printf("  damped contacts: Kuwabara-Kono, A = %g s\n", a->A);
-    printf("  integrator %s, dt = %g s, model %s; tau = %.4g us, energies %g tau after t0\n\n",
-           a->integrator->name, a->dt, grn_scene_model_name(a->model), first->r.tau * 1e6,
-           a->settle);
+    if (a->protocol == PROTOCOL_CONVERGED)
+        printf("  integrator %s, dt = %g s%s, model %s; tau = %.4g us\n\n", a->integrator->name,
+               a->dt, a->fast ? " (--fast: the library's advice)" : "",
+               first->r.model == GRN_MODEL_AXIAL ? "axial" : "planar", first->r.tau * 1e6);
+    else
+        printf("  integrator %s, dt = %g s, model %s; tau = %.4g us, energies %g tau after t0 "
+               "(paper protocol)\n\n",
+               a->integrator->name, a->dt, grn_scene_model_name(a->model), first->r.tau * 1e6,
+               a->settle);
 }
 
 static double eta_of(double tm, double tp) { return (tm - tp) / (tm + tp); }
 
-/* A '*' after gamma_T when it had not settled. */
-static int unsettled(const grn_scene_result *r)
-{
-    return fabs(r->gamma_t_drift) > DRIFT_WARN || r->approaching_fraction > DRIFT_WARN;
-}
+/* Whether a row's energy error exceeds the accuracy the table claims. */
+static int energy_flagged(const row *w) { return w->r.energy_error > CLAIMED_ACCURACY; }
 
-static char settled_mark(const row *w) { return unsettled(&w->r) ? '*' : ' '; }
+/* After gamma_T: '!' for an energy error above the claimed accuracy, '*'
+ * for a row that has not settled. */
+static char settled_mark(const row *w)
+{
+    return energy_flagged(w) ? '!' : row_unsettled(w) ? '*' : ' ';
+}
 
 static void print_pair_table(const row *rows, size_t n)
 {
@@ -851,7 +1217,8 @@ static void print_legend(int pairs, int any_na)
     printf("\n  alpha: branch angle to the main chain's axis, degrees. gT, gR, gJ: fractions of the\n"
            "  incident energy E^I transmitted into the output chains, reflected into the struck\n"
            "  chains and left in the junction grain (th: the quasi-particle theory's value;\n"
-           "  * after gT: not settled, below).");
+           "  * after gT: not settled, below; ! after gT: the energy error exceeds the table's\n"
+           "  accuracy of 1e-5).");
     if (pairs)
         printf(" gT-/gT+ and eta = (gT- - gT+) / (gT- + gT+): the\n"
                "  rectification, simulated and in theory.");
@@ -893,7 +1260,7 @@ static void print_dissipation(const row *rows, size_t n)
 static void print_summary(const row *rows, size_t n)
 {
     double err = 0.0, disp = 0.0, lin = 0.0, drift = 0.0, clean = 0.0, cpu = 0.0;
-    size_t n_unsettled = 0, planar = 0;
+    size_t n_unsettled = 0, planar = 0, n_flagged = 0;
     double approaching = 0.0;
     for (size_t k = 0; k < n; k++) {
         const grn_scene_result *r = &rows[k].r;
@@ -901,8 +1268,10 @@ static void print_summary(const row *rows, size_t n)
         disp = fmax(disp, r->junction_disp_over_d);
         lin = fmax(lin, r->model == GRN_MODEL_AXIAL ? r->linearisation_error : 0.0);
         drift = fmax(drift, fabs(r->gamma_t_drift));
-        clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
-        n_unsettled += unsettled(r);
+        if (!rows[k].converged) /* a converged row's verdict covers both */
+            clean = fmax(clean, fmax(r->far_end_fraction, fabs(r->tail_exchange)));
+        n_unsettled += row_unsettled(&rows[k]);
+        n_flagged += energy_flagged(&rows[k]);
         approaching = fmax(approaching, r->approaching_fraction);
         planar += r->model == GRN_MODEL_PLANAR;
         cpu += r->cpu_s;
@@ -913,13 +1282,61 @@ static void print_summary(const row *rows, size_t n)
     if (planar < n)
         printf(", axial linearisation error %.1e (axial runs)", lin);
     printf("\n");
-    if (n_unsettled)
+    if (n_unsettled && rows[0].converged)
+        printf("  * not settled (%zu runs): the reasons are on stderr\n", n_unsettled);
+    else if (n_unsettled)
         printf("  * not settled (%zu runs): gamma_T still moved by up to %.1e over the last %g "
                "tau, or up to %.1e of E^I was still flying into the junction\n", n_unsettled,
                drift, GRN_SCENE_DRIFT_TAU, approaching);
+    if (n_flagged)
+        printf("  ! energy error above the table's accuracy %g (%zu runs): a shorter --dt\n",
+               CLAIMED_ACCURACY, n_flagged);
     if (clean > CLEAN_WARN)
         printf("  warning: energy reached a far end or the striker's tail (up to %.1e of E^I); "
                "use a longer chain (--n)\n", clean);
+}
+
+/* --final-state: where the grains around the junction are, and how they
+ * move, when the converged measurement ends. */
+static void print_final_state(const row *rows, size_t n)
+{
+    static const char *const names[4] = {"J0", "MC1", "TBC1", "BBC1"};
+    printf("\n  at t_end: displacement / d (x, y) and velocity, m/s (x, y)\n");
+    for (size_t k = 0; k < n; k++) {
+        printf(" %5g %-6s %7.1f tau", rows[k].alpha, grn_yjunction_scene_name(rows[k].scene),
+               rows[k].t_end_tau);
+        for (int g = 0; g < 4; g++)
+            printf("  %s (%+.4f, %+.4f) (%+.4f, %+.4f)", names[g], rows[k].final_u[g][0] + 0.0,
+                   rows[k].final_u[g][1] + 0.0, rows[k].final_v[g][0] + 0.0,
+                   rows[k].final_v[g][1] + 0.0);
+        printf("\n");
+    }
+}
+
+/* Rows whose numbers do not hold what the table claims: an energy error
+ * above CLAIMED_ACCURACY, or a converged row that did not settle. Named on
+ * stderr; EXIT_FLAGGED if there is one. */
+static int report_flags(const args *a, const row *rows, size_t n)
+{
+    size_t flagged = 0;
+    for (size_t k = 0; k < n; k++) {
+        const row *w = &rows[k];
+        const int energy = energy_flagged(w), open = w->converged && !w->settled;
+        if (!energy && !open)
+            continue;
+        flagged++;
+        char reasons[128];
+        if (energy)
+            fprintf(stderr, PROG ": alpha %g, %s: the energy error %.1e exceeds the table's "
+                            "accuracy %g (a shorter --dt)\n", w->alpha,
+                    grn_yjunction_scene_name(w->scene), w->r.energy_error, CLAIMED_ACCURACY);
+        if (open)
+            fprintf(stderr, PROG ": alpha %g, %s: not settled after %.0f tau (%s)\n", w->alpha,
+                    grn_yjunction_scene_name(w->scene), w->t_end_tau,
+                    reason_list(w, reasons, sizeof reasons));
+    }
+    (void)a;
+    return flagged ? EXIT_FLAGGED : 0;
 }
 
 /* ---- main ------------------------------------------------------------------------------ */
@@ -1022,6 +1439,12 @@ static int sweep_rows(const args *a, row *rows, size_t n)
 
 static int run_all(const args *a, row *rows, size_t *n_rows, const outputs *out)
 {
+    if (a->protocol == PROTOCOL_CONVERGED) {
+        for (size_t i = 0; i < *n_rows; i++)
+            if (converged_row(a, &rows[i]) != 0)
+                return CLI_EXIT_FAILED;
+        return 0;
+    }
     if (!out->trace && !out->junction)
         return sweep_rows(a, rows, *n_rows);
     int progress = isatty(fileno(stderr));
@@ -1041,7 +1464,8 @@ int main(int argc, char **argv)
 {
     args a = {30.0, 85.0, 5.0, DIR_PLUS | DIR_MINUS, GRN_SCENE_MODEL_AUTO, 1e-9, 1.0,
               GRN_PAPER_HERTZ_K, grn_integrator_verlet, 50, 0, NULL, NULL, 1, 1, 1, 0, 0,
-              GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7};
+              GRN_SCENE_SETTLE_TAU, LAW_HERTZ, 0.9, 1e-7, PROTOCOL_CONVERGED, CONVERGED_N_OUT,
+              GRN_TRANSMISSION_CAP_TAU, 0, 0, 0, 0, 0, 0};
     int rc = parse_args(argc, argv, &a);
     if (rc != 0)
         return rc < 0 ? CLI_EXIT_OK : rc;
@@ -1074,7 +1498,11 @@ int main(int argc, char **argv)
             print_dissipation(mine, n_rows);
         print_legend(pairs, (a.directions & DIR_SINGLE) != 0);
         print_summary(mine, n_rows);
+        if (a.final_state)
+            print_final_state(mine, n_rows);
     }
+    if (status == 0)
+        status = report_flags(&a, mine, n_rows);
     free(rows);
     return status;
 }

@@ -10,7 +10,6 @@
 #include "granular/chain.h"
 #include "granular/yjunction.h"
 #include "internal.h"
-#include "yjunction_internal.h"
 
 static const char *const chain_names[GRN_YJUNCTION_CHAINS] = {"MC", "TBC", "BBC"};
 static const char *const junction_region_name = "junction";
@@ -129,7 +128,8 @@ static int check_options(grn_network *net, const grn_yjunction_options *o,
 
 /* ---- layout --------------------------------------------------------------------- */
 
-void grn__yjunction_axes(double alpha_deg, double axes[GRN_YJUNCTION_CHAINS][2])
+/* Unit axes of MC, TBC and BBC for a branch angle in degrees. */
+static void yjunction_axes(double alpha_deg, double axes[GRN_YJUNCTION_CHAINS][2])
 {
     const double a = alpha_deg * (yj_pi / 180.0);
     axes[GRN_YJUNCTION_MC][0] = -1.0;
@@ -171,7 +171,7 @@ static int lay_y(grn_network *net, const grn_yjunction_options *o, const grn_for
                  grn_yjunction_layout *y)
 {
     double axes[GRN_YJUNCTION_CHAINS][2];
-    grn__yjunction_axes(o->alpha_deg, axes);
+    yjunction_axes(o->alpha_deg, axes);
     const double origin[2] = {0.0, 0.0};
     int rc = grn_network_add_grain(net, o->mass, 0.5 * o->diameter, origin, NULL, &y->junction);
     if (rc == GRN_OK && o->material)
@@ -247,7 +247,8 @@ int grn_yjunction_build(grn_network **out, const grn_yjunction_options *opts,
 
 static int chain_ok(grn_yjunction_chain c) { return (unsigned)c < GRN_YJUNCTION_CHAINS; }
 
-int grn__yjunction_layout_ok(const grn_yjunction_layout *y)
+/* Layout is usable: right struct size, known scene-independent fields sane. */
+static int layout_ok(const grn_yjunction_layout *y)
 {
     if (!y || y->struct_size != sizeof *y || !grn__positive(y->diameter) ||
         !grn__positive(y->junction_mass))
@@ -261,7 +262,7 @@ int grn__yjunction_layout_ok(const grn_yjunction_layout *y)
 int grn_yjunction_grain(const grn_yjunction_layout *y, grn_yjunction_chain chain, size_t i,
                         size_t *grain)
 {
-    if (!grain || !chain_ok(chain) || !grn__yjunction_layout_ok(y))
+    if (!grain || !chain_ok(chain) || !layout_ok(y))
         return GRN_EINVAL;
     if (i > y->n[chain])
         return GRN_ERANGE;
@@ -327,7 +328,7 @@ int grn_yjunction_strike(grn_sim *sim, const grn_yjunction_layout *y, grn_yjunct
 {
     if (!sim)
         return GRN_EINVAL;
-    if (!grn__yjunction_layout_ok(y))
+    if (!layout_ok(y))
         return grn_sim_set_error(sim, GRN_EINVAL,
                                  "the layout is NULL or was not filled by grn_yjunction_add()");
     grn_yjunction_roles roles;

@@ -35,6 +35,7 @@
 #include "granular/bands.h"
 #include "granular/chain.h"
 #include "granular/eigen.h"
+#include "granular/equilibrium.h"
 #include "granular/force.h"
 #include "granular/integrator.h"
 #include "granular/junction.h"
@@ -47,9 +48,11 @@
 #include "granular/scene.h"
 #include "granular/sim.h"
 #include "granular/spectrum.h"
+#include "granular/solitary.h"
 #include "granular/status.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
+#include "granular/transmission.h"
 #include "granular/version.h"
 #include "granular/yjunction.h"
 
@@ -104,6 +107,7 @@ typedef struct outputs {
     grn_cascade_layout clayout;
     grn_quasiparticle_partition qpart;
     grn_scene_result result;
+    grn_transmission_result tresult;
     grn_stepsize_model ssmodel;
     grn_ledger ledger;
     int status[2];
@@ -345,6 +349,7 @@ static void fill_outputs(outputs *o)
     o->clayout.struct_size = sizeof o->clayout;
     o->qpart.struct_size = sizeof o->qpart;
     o->result.struct_size = sizeof o->result;
+    o->tresult.struct_size = sizeof o->tresult;
     o->ssmodel.struct_size = sizeof o->ssmodel;
 }
 
@@ -1467,11 +1472,10 @@ static int valid_sim(fixture *fx)
     X(M, remove_observer_null, "grn_sim_remove_observer: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_remove_observer(NULL, 0);) \
     X(M, remove_observer_none, "grn_sim_remove_observer: no observer 12345", GRN_ERANGE, ERR_SIM, \
       return grn_sim_remove_observer(fx->sim, 12345);) \
-    X(M, contact_count_null, "grn_sim_contact_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(NULL, &fx->out.z[0]);) \
-    X(M, contact_count_out_null, "grn_sim_contact_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(fx->sim, NULL);) \
-    X(M, contact_null, "grn_sim_contact: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact(NULL, 0, NULL, NULL, &fx->out.d[0]);) \
-    X(M, contact_range, "grn_sim_contact: contact 5 of 5", GRN_ERANGE, ERR_NONE, \
-      return grn_sim_contact(fx->sim, CHAIN_N - 1, &fx->out.z[0], &fx->out.z[1], &fx->out.d[0]);) \
+    X(M, contact_overlap_null, "grn_sim_contact_overlap: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_overlap(NULL, 0, &fx->out.d[0]);) \
+    X(M, contact_overlap_out_null, "grn_sim_contact_overlap: z NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_overlap(fx->sim, 0, NULL);) \
+    X(M, contact_overlap_range, "grn_sim_contact_overlap: contact 5 of 5", GRN_ERANGE, ERR_NONE, \
+      return grn_sim_contact_overlap(fx->sim, CHAIN_N - 1, &fx->out.d[0]);) \
     X(M, state_view_null, "grn_sim_state_view: sim NULL", GRN_EINVAL, ERR_NONE, \
       grn_state_view v; return grn_sim_state_view(NULL, &v);) \
     X(M, state_view_out_null, "grn_sim_state_view: view NULL", GRN_EINVAL, ERR_NONE, return grn_sim_state_view(fx->sim, NULL);) \
@@ -1481,6 +1485,10 @@ static int valid_sim(fixture *fx)
     X(M, chain_count_out_null, "grn_sim_chain_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain_count(fx->sim, NULL);) \
     X(M, chain_null, "grn_sim_chain: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_chain(NULL, 0, NULL, NULL, NULL);) \
     X(M, chain_range, "grn_sim_chain: chain 5", GRN_ERANGE, ERR_NONE, return grn_sim_chain(fx->sim, 5, NULL, NULL, NULL);) \
+    X(M, contact_count_null, "grn_sim_contact_count: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(NULL, &fx->out.z[0]);) \
+    X(M, contact_count_out_null, "grn_sim_contact_count: count NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact_count(fx->sim, NULL);) \
+    X(M, contact_null, "grn_sim_contact: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_contact(NULL, 0, NULL, NULL, NULL);) \
+    X(M, contact_range, "grn_sim_contact: contact 5", GRN_ERANGE, ERR_NONE, return grn_sim_contact(fx->sim, 5, NULL, NULL, NULL);) \
     X(M, is_junction_null, "grn_sim_is_junction: sim NULL", GRN_EINVAL, ERR_NONE, return grn_sim_is_junction(NULL, 0, &fx->out.i);) \
     X(M, is_junction_range, "grn_sim_is_junction: g = 6", GRN_ERANGE, ERR_NONE, return grn_sim_is_junction(fx->sim, CHAIN_N, &fx->out.i);) \
     X(M, is_junction_big, "grn_sim_is_junction: g = 100 (a grain of the Y)", GRN_ERANGE, ERR_NONE, \
@@ -2391,6 +2399,123 @@ static int valid_scene(fixture *fx)
 MODULE_TEST(SCENE, valid_scene)
 
 /* ------------------------------------------------------------------------ */
+/* transmission.h                                                           */
+
+/* The fixture's Y, "-": the MC incident, TBC and BBC the ports, grain 0 the
+ * junction; a short fixed window at the fixture's coarse step. */
+static grn_transmission_options y_transmission(const fixture *fx)
+{
+    grn_transmission_options o = GRN_TRANSMISSION_OPTIONS_INIT;
+    o.n_incident = 1;
+    o.incident[0] = fx->ylayout.chain[GRN_YJUNCTION_MC];
+    o.n_ports = 2;
+    o.port[0] = fx->ylayout.region[GRN_YJUNCTION_TBC];
+    o.port[1] = fx->ylayout.region[GRN_YJUNCTION_BBC];
+    o.junction_region = fx->ylayout.junction_region;
+    o.window_tau = 2.0;
+    o.cap_tau = 12.0;
+    o.fixed_tau = 12.0;
+    return o;
+}
+
+static int transmission_with(fixture *fx, grn_transmission_options o)
+{
+    return grn_transmission_measure(fx->ysim, fx->ynet, &o, &fx->out.tresult);
+}
+
+static int unused_launch(void *ctx, grn_sim *sim)
+{
+    (void)ctx;
+    (void)sim;
+    return GRN_OK;
+}
+
+/* A measurement on the fixture's Y must succeed, its shares adding up to 1
+ * within the energy error (E0 / E^I < 1.1 for the 42-grain chain). */
+static int valid_transmission(fixture *fx)
+{
+    grn_transmission_result r = GRN_TRANSMISSION_RESULT_INIT;
+    const grn_transmission_options o = y_transmission(fx);
+    const int rc = grn_transmission_measure(fx->ysim, fx->ynet, &o, &r);
+    if (rc != GRN_OK)
+        return rc;
+    const double sum = r.gamma_t + r.gamma_r + r.gamma_j;
+    return expect(r.e_incident > 0.0 && fabs(sum - 1.0) <= 2.2 * r.energy_error + 1e-12);
+}
+
+#define TR_WITH(stmt) grn_transmission_options o = y_transmission(fx); stmt;
+#define TRANSMISSION_CASES(X, M)                                               \
+    X(M, tr_sim_null, "grn_transmission_measure: sim NULL", GRN_EINVAL, ERR_NONE, \
+      TR_WITH() return grn_transmission_measure(NULL, fx->ynet, &o, &fx->out.tresult);) \
+    X(M, tr_net_null, "grn_transmission_measure: net NULL", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, NULL, &o, &fx->out.tresult);) \
+    X(M, tr_opts_null, "grn_transmission_measure: opts NULL", GRN_EINVAL, ERR_YSIM, \
+      return grn_transmission_measure(fx->ysim, fx->ynet, NULL, &fx->out.tresult);) \
+    X(M, tr_out_null, "grn_transmission_measure: out NULL", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, fx->ynet, &o, NULL);) \
+    X(M, tr_opts_size, "grn_transmission_measure: opts struct_size 0", GRN_EVERSION, ERR_YSIM, \
+      TR_WITH(o.struct_size = 0) return transmission_with(fx, o);) \
+    X(M, tr_out_size, "grn_transmission_measure: out struct_size 0", GRN_EVERSION, ERR_YSIM, \
+      fx->out.tresult.struct_size = 0; TR_WITH() const int rc = transmission_with(fx, o); \
+      fx->out.tresult.struct_size = sizeof fx->out.tresult; return rc;) \
+    X(M, tr_no_incident, "grn_transmission_measure: n_incident 0", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = 0) return transmission_with(fx, o);) \
+    X(M, tr_many_incident, "grn_transmission_measure: n_incident 17", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = GRN_TRANSMISSION_MAX_INCIDENT + 1) return transmission_with(fx, o);) \
+    X(M, tr_no_ports, "grn_transmission_measure: n_ports 0", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_ports = 0) return transmission_with(fx, o);) \
+    X(M, tr_many_ports, "grn_transmission_measure: n_ports 17", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_ports = GRN_TRANSMISSION_MAX_PORTS + 1) return transmission_with(fx, o);) \
+    X(M, tr_incident_twice, "grn_transmission_measure: an incident chain twice", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.n_incident = 2; o.incident[1] = o.incident[0]) return transmission_with(fx, o);) \
+    X(M, tr_port_twice, "grn_transmission_measure: a port twice", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.port[1] = o.port[0]) return transmission_with(fx, o);) \
+    X(M, tr_launch_kind, "grn_transmission_measure: launch kind 2", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.launch = (grn_transmission_launch_kind)2) return transmission_with(fx, o);) \
+    X(M, tr_launch_fn_null, "grn_transmission_measure: callback launch without launch_fn", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.launch = GRN_TRANSMISSION_LAUNCH_CALLBACK) return transmission_with(fx, o);) \
+    X(M, tr_vimp_nan, "grn_transmission_measure: vimp NaN", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.vimp = NAN; o.launch = GRN_TRANSMISSION_LAUNCH_CALLBACK; o.launch_fn = unused_launch) \
+      return transmission_with(fx, o);) \
+    X(M, tr_vimp_zero, "grn_transmission_measure: vimp 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.vimp = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_tol_zero, "grn_transmission_measure: tolerance 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tolerance = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_tol_inf, "grn_transmission_measure: tolerance +inf", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tolerance = INFINITY) return transmission_with(fx, o);) \
+    X(M, tr_window_nan, "grn_transmission_measure: window_tau NaN", GRN_EINVAL, ERR_YSIM, TR_WITH(o.window_tau = NAN) return transmission_with(fx, o);) \
+    X(M, tr_cap_at_window, "grn_transmission_measure: cap_tau = window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.cap_tau = o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_check_zero, "grn_transmission_measure: check_tau 0", GRN_EINVAL, ERR_YSIM, TR_WITH(o.check_tau = 0.0) return transmission_with(fx, o);) \
+    X(M, tr_check_above_window, "grn_transmission_measure: check_tau above window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.check_tau = 2.0 * o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_fixed_neg, "grn_transmission_measure: fixed_tau -1", GRN_EINVAL, ERR_YSIM, TR_WITH(o.fixed_tau = -1.0) return transmission_with(fx, o);) \
+    X(M, tr_fixed_at_window, "grn_transmission_measure: fixed_tau = window_tau", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH(o.fixed_tau = o.window_tau) return transmission_with(fx, o);) \
+    X(M, tr_fixed_inf, "grn_transmission_measure: fixed_tau +inf", GRN_EINVAL, ERR_YSIM, TR_WITH(o.fixed_tau = INFINITY) return transmission_with(fx, o);) \
+    X(M, tr_tau_neg, "grn_transmission_measure: tau -1", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tau = -1.0) return transmission_with(fx, o);) \
+    X(M, tr_tau_nan, "grn_transmission_measure: tau NaN", GRN_EINVAL, ERR_YSIM, TR_WITH(o.tau = NAN) return transmission_with(fx, o);) \
+    X(M, tr_chain_range, "grn_transmission_measure: incident chain 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.incident[0] = 99) return transmission_with(fx, o);) \
+    X(M, tr_port_range, "grn_transmission_measure: port region 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.port[0] = 99) return transmission_with(fx, o);) \
+    X(M, tr_junction_range, "grn_transmission_measure: junction region 99", GRN_ERANGE, ERR_YSIM, \
+      TR_WITH(o.junction_region = 99) return transmission_with(fx, o);) \
+    X(M, tr_timing_zero, "grn_transmission_measure: timing_grain 0", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.timing_grain = 0) return transmission_with(fx, o);) \
+    X(M, tr_timing_at_lead, "grn_transmission_measure: timing_grain = lead_grains", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.timing_grain = o.lead_grains) return transmission_with(fx, o);) \
+    X(M, tr_lead_beyond, "grn_transmission_measure: lead_grains beyond the chain", GRN_EDOMAIN, ERR_YSIM, \
+      TR_WITH(o.lead_grains = Y_N + 1) return transmission_with(fx, o);) \
+    X(M, tr_other_network, "grn_transmission_measure: the 6-grain chain's network", GRN_EINVAL, ERR_YSIM, \
+      TR_WITH() return grn_transmission_measure(fx->ysim, fx->net, &o, &fx->out.tresult);) \
+    X(M, tr_reason_zero, "grn_transmission_reason_name: 0 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(0) == NULL);) \
+    X(M, tr_reason_two_bits, "grn_transmission_reason_name: 3 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(3) == NULL);) \
+    X(M, tr_reason_beyond, "grn_transmission_reason_name: 64 gives NULL", GRN_OK, ERR_NONE, \
+      return expect(grn_transmission_reason_name(64) == NULL);)
+
+MODULE_TEST(TRANSMISSION, valid_transmission)
+
+/* ------------------------------------------------------------------------ */
 /* sweep.h                                                                  */
 
 static int sweep_one(fixture *fx, const grn_yjunction_options *y, const grn_scene_options *scene,
@@ -2758,7 +2883,8 @@ MODULE_TEST(SPECTRUM, valid_spectrum)
 
 static const double lc_m[4] = {1e-3, 1e-3, 2e-3, 1e-3}, lc_k[3] = {1e6, 2e6, 1e6};
 static const double lc_c[3] = {0.1, 0.1, 0.2}, lc_neg[3] = {1e6, -1.0, 1e6};
-static const double lc_nan[4] = {1e-3, NAN, 1e-3, 1e-3}, lc_zero[4] = {1e-3, 0.0, 1e-3, 1e-3};
+static const double lc_nan[5] = {1e-3, NAN, 1e-3, 1e-3, 1e-3}, lc_zero[5] = {1e-3, 0.0, 1e-3, 1e-3, 1e-3};
+static const double lc_overlap[5] = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
 
 static grn_linchain lc_chain(void)
 {
@@ -2848,9 +2974,276 @@ static int valid_linchain(fixture *fx)
       return lc_response(fx, lc_chain(), 1e4, GRN_LINCHAIN_DISPLACEMENT, 0, INFINITY);) \
     X(M, resp_resonance, "grn_linchain_response: a one-grain undamped chain at its resonance", GRN_EDOMAIN, ERR_NONE, \
       static const double one = 1.0; grn_linchain c = GRN_LINCHAIN_INIT; c.n = 1; c.mass = &one; c.wall_stiffness[0] = 4.0; \
-      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);)
+      return lc_response(fx, c, 2.0, GRN_LINCHAIN_FORCE, 0, 1.0);) \
+    X(M, nl_null, "grn_linchain_nonlinear_error: chain NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_linchain_nonlinear_error(NULL, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_null, "grn_linchain_nonlinear_error: overlap NULL", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, NULL, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_nan, "grn_linchain_nonlinear_error: an overlap NaN", GRN_EINVAL, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_nan, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_overlap_zero, "grn_linchain_nonlinear_error: an overlap 0", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_zero, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_size, "grn_linchain_nonlinear_error: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_linchain c = lc_chain(); c.struct_size = 0; return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_grain, "grn_linchain_nonlinear_error: grain 4 of 4", GRN_ERANGE, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, 1e4, GRN_LINCHAIN_FORCE, 4, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, nl_omega_neg, "grn_linchain_nonlinear_error: omega -1", GRN_EDOMAIN, ERR_NONE, \
+      const grn_linchain c = lc_chain(); return grn_linchain_nonlinear_error(&c, -1.0, GRN_LINCHAIN_FORCE, 0, 1.0, lc_overlap, &fx->out.d[0], &fx->out.d[1]);)
 
 MODULE_TEST(LINCHAIN, valid_linchain)
+
+/* ------------------------------------------------------------------------ */
+/* equilibrium.h                                                            */
+
+/* grn_equilibrium_solve() on the fixture's chain with options o. */
+static int eq_solve(fixture *fx, grn_equilibrium_options o)
+{
+    grn_equilibrium_report rep;
+    return grn_equilibrium_solve(fx->net, &o, fx->out.arr[0], &rep);
+}
+
+static const double eq_nan_force[16] = {0.0, NAN};
+static const double eq_push[16] = {1.0, 0.0};
+
+static int valid_equilibrium(fixture *fx)
+{
+    /* the chain's last grain pushed toward a wall-less first: it escapes
+     * along with the rest (no equilibrium), reported as such */
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;
+    o.force = eq_push;
+    double u[16];
+    const int rc = grn_equilibrium_solve(fx->net, &o, u, NULL);
+    return rc == GRN_EDOMAIN ? GRN_OK : GRN_EINVAL;
+}
+
+#define EQ_WITH(field, value)                                                  \
+    grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT;                  \
+    o.field = value;                                                           \
+    return eq_solve(fx, o);
+
+#define EQUILIBRIUM_CASES(X, M)                                                \
+    X(M, solve_net_null, "grn_equilibrium_solve: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_u_null, "grn_equilibrium_solve: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, NULL, NULL);) \
+    X(M, solve_size, "grn_equilibrium_solve: struct_size 0", GRN_EVERSION, ERR_NONE, EQ_WITH(struct_size, 0)) \
+    X(M, solve_model, "grn_equilibrium_solve: model 7", GRN_EINVAL, ERR_NONE, EQ_WITH(model, (grn_model)7)) \
+    X(M, solve_tol_zero, "grn_equilibrium_solve: tolerance 0", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, 0.0)) \
+    X(M, solve_tol_nan, "grn_equilibrium_solve: tolerance NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(tolerance, NAN)) \
+    X(M, solve_iter_zero, "grn_equilibrium_solve: max_iterations 0", GRN_EINVAL, ERR_NONE, EQ_WITH(max_iterations, 0u)) \
+    X(M, solve_accel_inf, "grn_equilibrium_solve: body acceleration +inf", GRN_EINVAL, ERR_NONE, EQ_WITH(body_accel[1], INFINITY)) \
+    X(M, solve_force_nan, "grn_equilibrium_solve: a force NaN", GRN_EINVAL, ERR_NONE, EQ_WITH(force, eq_nan_force)) \
+    X(M, solve_escape, "grn_equilibrium_solve: a free chain pushed (no equilibrium)", GRN_EDOMAIN, ERR_NONE, EQ_WITH(force, eq_push)) \
+    X(M, solve_mechanism, "grn_equilibrium_solve: an unloaded free chain (a mechanism)", GRN_EUNSTABLE, ERR_NONE, \
+      return grn_equilibrium_solve(fx->net, NULL, fx->out.arr[0], NULL);) \
+    X(M, solve_empty, "grn_equilibrium_solve: an empty network", GRN_EINVAL, ERR_NONE, \
+      grn_network *empty = NULL; int rc = grn_network_create(&empty); \
+      if (rc == GRN_OK) rc = grn_equilibrium_solve(empty, NULL, fx->out.arr[0], NULL); \
+      grn_network_destroy(empty); return rc;) \
+    X(M, start_sim_null, "grn_equilibrium_start: sim NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(NULL, fx->net, NULL, fx->out.arr[0]);) \
+    X(M, start_net_null, "grn_equilibrium_start: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, NULL, NULL, fx->out.arr[0]);) \
+    X(M, start_u_null, "grn_equilibrium_start: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_start(fx->sim, fx->net, NULL, NULL);) \
+    X(M, start_model, "grn_equilibrium_start: options of the planar model on an axial simulation", GRN_EINVAL, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = GRN_MODEL_PLANAR; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, start_other_net, "grn_equilibrium_start: the Y's network on the chain's simulation", GRN_EINVAL, ERR_SIM, \
+      static const double u[2 * 1000]; return grn_equilibrium_start(fx->sim, fx->ynet, NULL, u);) \
+    X(M, start_size, "grn_equilibrium_start: struct_size 0", GRN_EVERSION, ERR_SIM, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      static const double u[16]; return grn_equilibrium_start(fx->sim, fx->net, &o, u);) \
+    X(M, dofs_count_null, "grn_equilibrium_dofs: count NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(fx->net, NULL, NULL, fx->out.z, fx->out.d);) \
+    X(M, dofs_net_null, "grn_equilibrium_dofs: net NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_dofs(NULL, NULL, &fx->out.z[0], NULL, NULL);) \
+    X(M, dofs_size, "grn_equilibrium_dofs: struct_size 0", GRN_EVERSION, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.struct_size = 0; \
+      return grn_equilibrium_dofs(fx->net, &o, &fx->out.z[0], NULL, NULL);) \
+    X(M, stiff_u_null, "grn_equilibrium_stiffness: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_stiffness(fx->net, NULL, NULL, fx->out.arr[0]);) \
+    X(M, stiff_k_null, "grn_equilibrium_stiffness: K NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_stiffness(fx->net, NULL, u, NULL);) \
+    X(M, stiff_u_nan, "grn_equilibrium_stiffness: a displacement NaN", GRN_EINVAL, ERR_NONE, \
+      static const double u[16] = {NAN}; static double k[64]; return grn_equilibrium_stiffness(fx->net, NULL, u, k);) \
+    X(M, stiff_model, "grn_equilibrium_stiffness: model 7", GRN_EINVAL, ERR_NONE, \
+      grn_equilibrium_options o = GRN_EQUILIBRIUM_OPTIONS_INIT; o.model = (grn_model)7; \
+      static const double u[16]; static double k[64]; return grn_equilibrium_stiffness(fx->net, &o, u, k);) \
+    X(M, modes_omega_null, "grn_equilibrium_modes: omega NULL", GRN_EINVAL, ERR_NONE, \
+      static const double u[16]; return grn_equilibrium_modes(fx->net, NULL, u, NULL, NULL);) \
+    X(M, modes_u_null, "grn_equilibrium_modes: u NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_equilibrium_modes(fx->net, NULL, NULL, fx->out.arr[0], NULL);) \
+    X(M, modes_no_dofs, "grn_equilibrium_modes: a network of one fixed grain", GRN_EDOMAIN, ERR_NONE, \
+      grn_network *one = NULL; const double x[2] = {0.0, 0.0}; int rc = grn_network_create(&one); \
+      if (rc == GRN_OK) rc = grn_network_add_grain(one, 1.0, 1.0, x, NULL, NULL); \
+      if (rc == GRN_OK) rc = grn_network_fix_grain(one, 0); \
+      static const double u[2]; if (rc == GRN_OK) rc = grn_equilibrium_modes(one, NULL, u, fx->out.arr[0], NULL); \
+      grn_network_destroy(one); return rc;)
+
+MODULE_TEST(EQUILIBRIUM, valid_equilibrium)
+/* solitary.h                                                               */
+
+/* grn_solitary_create() with one option changed. */
+#define SOL_WITH(field, value)                                                 \
+    grn_solitary_options o = GRN_SOLITARY_OPTIONS_INIT;                        \
+    o.field = value;                                                           \
+    grn_solitary *w = NULL;                                                    \
+    const int rc = grn_solitary_create(&w, &o);                                \
+    grn_solitary_destroy(w);                                                   \
+    return rc;
+
+/* Call f on a default (Hertz) profile. */
+static int with_profile(fixture *fx, int (*f)(fixture *fx, const grn_solitary *w))
+{
+    grn_solitary *w = NULL;
+    int rc = grn_solitary_create(&w, NULL);
+    if (rc == GRN_OK)
+        rc = f(fx, w);
+    grn_solitary_destroy(w);
+    return rc;
+}
+
+static int sol_info_size0(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    grn_solitary_info info = GRN_SOLITARY_INFO_INIT;
+    info.struct_size = 0;
+    return grn_solitary_get_info(w, &info);
+}
+static int sol_info_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_get_info(w, NULL);
+}
+static int sol_sample_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_sample(w, NAN, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_sample_inf(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_sample(w, -INFINITY, &fx->out.d[0], NULL);
+}
+static int sol_scale_mass0(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, 0.0, 1e9, 1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_k_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, MASS, NAN, 1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_v_neg(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, MASS, 1e9, -1.0, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_scale_overflow(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_scale(w, 1.0, 1e-300, DBL_MAX, &fx->out.d[0], &fx->out.d[1]);
+}
+static int sol_speed_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_speed(w, MASS, 1e9, 1.0, NULL);
+}
+static int sol_speed_v_inf(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_speed(w, MASS, 1e9, INFINITY, &fx->out.d[0]);
+}
+static int sol_place_chain5(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, 5, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_center_nan(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, NAN, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_direction0(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.0, (grn_solitary_direction)0, 1.0);
+}
+static int sol_place_v_zero(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_FIRST, 0.0);
+}
+static int sol_place_short(fixture *fx, const grn_solitary *w)
+{
+    return grn_solitary_place(w, fx->sim, fx->chain, 3.5, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+static int sol_place_sim_null(fixture *fx, const grn_solitary *w)
+{
+    (void)fx;
+    return grn_solitary_place(w, NULL, 0, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);
+}
+
+static int valid_solitary(fixture *fx)
+{
+    grn_solitary *w = NULL;
+    int rc = grn_solitary_create(&w, NULL);
+    if (rc == GRN_OK)
+        rc = grn_solitary_sample(w, 0.5, &fx->out.d[0], &fx->out.d[1]);
+    grn_solitary_destroy(w);
+    return rc;
+}
+
+#define SOLITARY_CASES(X, M)                                                   \
+    X(M, create_out_null, "grn_solitary_create: out NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_create(NULL, NULL);) \
+    X(M, create_size0, "grn_solitary_create: struct_size 0", GRN_EVERSION, ERR_NONE, SOL_WITH(struct_size, 0)) \
+    X(M, create_p_one, "grn_solitary_create: exponent 1 (no solitary wave)", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 1.0)) \
+    X(M, create_p_nan, "grn_solitary_create: exponent NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, NAN)) \
+    X(M, create_p_big, "grn_solitary_create: exponent 17", GRN_EINVAL, ERR_NONE, SOL_WITH(exponent, 17.0)) \
+    X(M, create_ppg_odd, "grn_solitary_create: points_per_grain 5", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 5u)) \
+    X(M, create_ppg_two, "grn_solitary_create: points_per_grain 2", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 2u)) \
+    X(M, create_ppg_big, "grn_solitary_create: points_per_grain 2048", GRN_EINVAL, ERR_NONE, SOL_WITH(points_per_grain, 2048u)) \
+    X(M, create_half_one, "grn_solitary_create: half_width 1", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 1u)) \
+    X(M, create_half_big, "grn_solitary_create: half_width 257", GRN_EINVAL, ERR_NONE, SOL_WITH(half_width, 257u)) \
+    X(M, create_half_short, "grn_solitary_create: half_width 2 (the Hertz tails do not fit)", GRN_EDOMAIN, ERR_NONE, SOL_WITH(half_width, 2u)) \
+    X(M, create_ppg_coarse, "grn_solitary_create: points_per_grain 4 (f(R) not resolved)", GRN_EDOMAIN, ERR_NONE, SOL_WITH(points_per_grain, 4u)) \
+    X(M, create_tol_nan, "grn_solitary_create: tolerance NaN", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, NAN)) \
+    X(M, create_tol_small, "grn_solitary_create: tolerance 1e-16", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-16)) \
+    X(M, create_tol_big, "grn_solitary_create: tolerance 1e-5", GRN_EINVAL, ERR_NONE, SOL_WITH(tolerance, 1e-5)) \
+    X(M, create_iter0, "grn_solitary_create: max_iterations 0", GRN_EINVAL, ERR_NONE, SOL_WITH(max_iterations, 0u)) \
+    X(M, create_iter1, "grn_solitary_create: max_iterations 1 (not converged)", GRN_EUNSTABLE, ERR_NONE, SOL_WITH(max_iterations, 1u)) \
+    X(M, destroy_null, "grn_solitary_destroy: NULL is a no-op", GRN_OK, ERR_NONE, grn_solitary_destroy(NULL); return GRN_OK;) \
+    X(M, info_w_null, "grn_solitary_get_info: w NULL", GRN_EINVAL, ERR_NONE, \
+      grn_solitary_info i = GRN_SOLITARY_INFO_INIT; return grn_solitary_get_info(NULL, &i);) \
+    X(M, info_null, "grn_solitary_get_info: info NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_info_null);) \
+    X(M, info_size0, "grn_solitary_get_info: struct_size 0", GRN_EVERSION, ERR_NONE, return with_profile(fx, sol_info_size0);) \
+    X(M, sample_null, "grn_solitary_sample: w NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_sample(NULL, 0.0, &fx->out.d[0], NULL);) \
+    X(M, sample_nan, "grn_solitary_sample: offset NaN", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_sample_nan);) \
+    X(M, sample_inf, "grn_solitary_sample: offset -inf", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_sample_inf);) \
+    X(M, scale_null, "grn_solitary_scale: w NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_solitary_scale(NULL, MASS, 1e9, 1.0, &fx->out.d[0], &fx->out.d[1]);) \
+    X(M, scale_mass0, "grn_solitary_scale: mass 0", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_mass0);) \
+    X(M, scale_k_nan, "grn_solitary_scale: k NaN", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_k_nan);) \
+    X(M, scale_v_neg, "grn_solitary_scale: v_peak -1", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_scale_v_neg);) \
+    X(M, scale_overflow, "grn_solitary_scale: v_peak DBL_MAX, k 1e-300 (a overflows)", GRN_EDOMAIN, ERR_NONE, \
+      return with_profile(fx, sol_scale_overflow);) \
+    X(M, speed_w_null, "grn_solitary_speed: w NULL", GRN_EINVAL, ERR_NONE, return grn_solitary_speed(NULL, MASS, 1e9, 1.0, &fx->out.d[0]);) \
+    X(M, speed_out_null, "grn_solitary_speed: out NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_speed_null);) \
+    X(M, speed_v_inf, "grn_solitary_speed: v_peak +inf", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_speed_v_inf);) \
+    X(M, place_sim_null, "grn_solitary_place: sim NULL", GRN_EINVAL, ERR_NONE, return with_profile(fx, sol_place_sim_null);) \
+    X(M, place_w_null, "grn_solitary_place: w NULL", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_place(NULL, fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, place_chain5, "grn_solitary_place: chain 5", GRN_ERANGE, ERR_SIM, return with_profile(fx, sol_place_chain5);) \
+    X(M, place_center_nan, "grn_solitary_place: center NaN", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_center_nan);) \
+    X(M, place_direction0, "grn_solitary_place: direction 0", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_direction0);) \
+    X(M, place_v_zero, "grn_solitary_place: v_peak 0", GRN_EINVAL, ERR_SIM, return with_profile(fx, sol_place_v_zero);) \
+    X(M, place_short, "grn_solitary_place: a 6-grain chain (the tails do not fit)", GRN_EDOMAIN, ERR_SIM, \
+      return with_profile(fx, sol_place_short);) \
+    X(M, launch_sim_null, "grn_solitary_launch: sim NULL", GRN_EINVAL, ERR_NONE, \
+      return grn_solitary_launch(NULL, 0, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_chain5, "grn_solitary_launch: chain 5", GRN_ERANGE, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, 5, 3.0, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_direction2, "grn_solitary_launch: direction 2", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.0, (grn_solitary_direction)2, 1.0);) \
+    X(M, launch_v_nan, "grn_solitary_launch: v_peak NaN", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.0, GRN_SOLITARY_TOWARD_LAST, NAN);) \
+    X(M, launch_center_inf, "grn_solitary_launch: center +inf", GRN_EINVAL, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, INFINITY, GRN_SOLITARY_TOWARD_LAST, 1.0);) \
+    X(M, launch_short, "grn_solitary_launch: a 6-grain chain (the tails do not fit)", GRN_EDOMAIN, ERR_SIM, \
+      return grn_solitary_launch(fx->sim, fx->chain, 3.5, GRN_SOLITARY_TOWARD_FIRST, 1.0);)
+
+MODULE_TEST(SOLITARY, valid_solitary)
 
 int main(void)
 {
@@ -2864,7 +3257,10 @@ int main(void)
         cmocka_unit_test(test_SWEEP),      cmocka_unit_test(test_STEPSIZE),
         cmocka_unit_test(test_EIGEN),      cmocka_unit_test(test_BANDS),
         cmocka_unit_test(test_SPECTRUM),   cmocka_unit_test(test_LINCHAIN),
+        cmocka_unit_test(test_EQUILIBRIUM),
         cmocka_unit_test(test_RESTITUTION),
+        cmocka_unit_test(test_TRANSMISSION),
+        cmocka_unit_test(test_RESTITUTION), cmocka_unit_test(test_SOLITARY),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

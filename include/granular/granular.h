@@ -28,10 +28,13 @@
 #include "granular/scene.h"
 #include "granular/stepsize.h"
 #include "granular/sweep.h"
+#include "granular/transmission.h"
 #include "granular/restitution.h"
 #include "granular/eigen.h"
 #include "granular/bands.h"
 #include "granular/spectrum.h"
 #include "granular/linchain.h"
+#include "granular/equilibrium.h"
+#include "granular/solitary.h"
 
 #endif
