@@ -86,7 +86,7 @@ says()
 }
 
 programs="ydiode solitary_wave quasiparticle_table work_precision bench_chain bench_sleep restitution"
-programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission driven_diode"
+programs="$programs bench_ab bench_awake bench_modes bench_network bench_sweep lib_peer spectrum transmission driven_diode junction"
 for program in $programs; do
     [ -x "$(path "$program")" ] || die "$program was not built"
     help "$program"
@@ -172,6 +172,35 @@ run 0 driven_diode --csv --n 6 --amplitudes 0.01
 [ "$(head -n 1 "$out")" = "amplitude_over_delta0,forward_over_F0,reverse_over_F0,ratio,forward_passband,reverse_passband" ] ||
     die "driven_diode --csv header: $(head -n 1 "$out")"
 [ "$(wc -l <"$out")" -eq 2 ] || die "driven_diode --csv: not one row for one amplitude"
+
+# ---- junction ---------------------------------------------------------------------
+refused junction --angles 200
+says "--angles '200'" "(-180, 180)"
+refused junction --angles 60,,-60
+says "--angles '60,,-60'"
+refused junction --masses 1e-3
+says "--masses: 1 values for 3 chains"
+refused junction --diameters 5e-3,5e-3,-1
+says "--diameters '5e-3,5e-3,-1'" "> 0"
+refused junction --direction branch:3
+says "branch:3" "2 branches"
+refused junction --direction up
+says "--direction 'up'" "plus, minus or branch:K"
+refused junction --launch rocket
+says "--launch 'rocket'" "striker or wave"
+refused junction --n 10
+says "--n '10'" "41 to 3200"
+refused junction --model cubic
+says "--model 'cubic'" "axial or planar"
+refused junction --integrator none
+says "--integrator 'none'"
+failed junction --angles 20,-20
+says "overlap"
+run 0 junction --csv --n 60 --direction minus --model axial
+[ "$(head -n 1 "$out")" = "angles,direction,launch,model,port,gamma,gamma_theory,energy_error,settled,t_end_tau" ] ||
+    die "junction --csv header: $(head -n 1 "$out")"
+[ "$(cut -d, -f5 "$out" | tr '\n' ' ')" = "port MC B1 B2 transmitted reflected junction dissipated " ] ||
+    die "junction --csv ports: $(cut -d, -f5 "$out" | tr '\n' ' ')"
 
 # ---- ydiode ----------------------------------------------------------------------
 refused ydiode extra
