@@ -407,7 +407,7 @@ static void direction_name(const args *a, char *out, size_t size)
 typedef struct row_context {
     const args *a;
     const run *w;
-    char angles[128], direction[16];
+    char angles[160], direction[24];
 } row_context;
 
 static void print_row(const row_context *x, const char *port, double gamma, double theory_value)
@@ -440,7 +440,7 @@ static void report(const args *a, const run *w, const grn_quasiparticle_partitio
                w->r.settled ? "settled" : "NOT settled", w->r.t_end_tau, w->r.energy_error, "port",
                "gamma", "theory");
     for (size_t c = 0; c < w->l.n_chains; c++) {
-        char name[8];
+        char name[24];
         if (c == 0)
             snprintf(name, sizeof name, "MC");
         else
