@@ -6,6 +6,9 @@ foreach(src IN LISTS GRN_EXAMPLE_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE granular::granular granular_flags)
+  if(MINGW)
+    target_compile_definitions(${name} PRIVATE __USE_MINGW_ANSI_STDIO=1) # %zu in messages
+  endif()
   list(APPEND GRN_EXAMPLE_PROGRAMS ${name})
 endforeach()
 # bench_chain's floor is compiled with the library's vector clones

@@ -35,7 +35,9 @@
     "  1   a run failed (a message on stderr says what failed)\n"                            \
     "  2   bad command line (a message on stderr names the argument, its value and the rule)\n"
 
-#if defined(__GNUC__) || defined(__clang__)
+#if defined(__MINGW32__) /* C99 formats (%zu): the programs build with __USE_MINGW_ANSI_STDIO */
+#define CLI_PRINTF(f, a) __attribute__((format(gnu_printf, f, a)))
+#elif defined(__GNUC__) || defined(__clang__)
 #define CLI_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
 #define CLI_PRINTF(f, a)

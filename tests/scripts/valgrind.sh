@@ -6,29 +6,62 @@
 # stepping on full-size scenes (6.5 minutes under valgrind on a 2-core AMD
 # EPYC, half the whole CI run); they are left to the sanitizer build, which
 # covers the same code, and the other programs here step with sleeping
-# grains too (the default).
+# grains too (the default). The programs run as many at a time as there are
+# cores.
 #
 #   valgrind.sh BUILD_DIR
 set -euo pipefail
 build=$1
 skip=" test_scene test_stepsize_sweep test_sleep "
-failed=0
-count=0
-for program in "$build"/tests/test_*; do
-    [ -x "$program" ] && [ -f "$program" ] || continue
+jobs=$(nproc 2>/dev/null || echo 2)
+
+# one program under memcheck: its verdict in BUILD/valgrind-NAME.result
+check_one()
+{
+    local program=$1 name log
     name=$(basename "$program")
-    case "$skip" in *" $name "*) continue ;; esac
-    count=$((count + 1))
     log="$build/valgrind-$name.log"
     if valgrind -q --error-exitcode=99 --leak-check=full \
         --errors-for-leak-kinds=definite,indirect,possible \
         "$program" >"$log" 2>&1; then
+        echo ok >"$build/valgrind-$name.result"
+    else
+        echo failed >"$build/valgrind-$name.result"
+    fi
+}
+
+programs=()
+for program in "$build"/tests/test_*; do
+    [ -x "$program" ] && [ -f "$program" ] || continue
+    name=$(basename "$program")
+    case "$skip" in *" $name "*) continue ;; esac
+    programs+=("$program")
+    rm -f "$build/valgrind-$name.result"
+done
+
+# as many programs at once as there are cores (each runs single-threaded
+# under valgrind), the verdicts printed in order afterwards
+running=0
+for program in "${programs[@]}"; do
+    check_one "$program" &
+    running=$((running + 1))
+    if [ "$running" -ge "$jobs" ]; then
+        wait -n || true
+        running=$((running - 1))
+    fi
+done
+wait
+
+failed=0
+for program in "${programs[@]}"; do
+    name=$(basename "$program")
+    if [ "$(cat "$build/valgrind-$name.result" 2>/dev/null)" = ok ]; then
         echo "valgrind: $name: no errors, no leaks"
     else
-        echo "valgrind: $name: FAILED (see $log)"
-        tail -n 40 "$log"
+        echo "valgrind: $name: FAILED (see $build/valgrind-$name.log)"
+        tail -n 40 "$build/valgrind-$name.log"
         failed=$((failed + 1))
     fi
 done
-echo "valgrind: $((count - failed)) passed, $failed failed"
+echo "valgrind: $((${#programs[@]} - failed)) passed, $failed failed"
 [ "$failed" -eq 0 ]
