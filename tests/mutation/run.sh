@@ -70,18 +70,20 @@ mkdir -p -- "$tree" "$logs"
 
 # ---- the mutant list --------------------------------------------------------------
 # Records of "key value" lines; a record starts with "mutant ID" and has
-# file, from, to and why, and optionally "equivalent REASON". Blank lines and
-# lines starting with # are ignored.
-ids=() files=() froms=() tos=() whys=() equivs=()
+# file, from, to and why, and optionally "equivalent REASON" and "first
+# TEST[,TEST...]" (the tests that killed it last time: they run first, alone,
+# and only when they all pass does the whole suite run; a speed-up, never a
+# verdict of its own). Blank lines and lines starting with # are ignored.
+ids=() files=() froms=() tos=() whys=() equivs=() firsts=()
 add_record()
 {
     [ -n "${m_id:-}" ] || return 0
     [ -n "$m_file" ] && [ -n "$m_from" ] && [ -n "$m_why" ] ||
         die "$list: mutant $m_id lacks file, from or why"
     ids+=("$m_id") files+=("$m_file") froms+=("$m_from") tos+=("$m_to")
-    whys+=("$m_why") equivs+=("$m_equiv")
+    whys+=("$m_why") equivs+=("$m_equiv") firsts+=("$m_first")
 }
-m_id='' m_file='' m_from='' m_to='' m_why='' m_equiv=''
+m_id='' m_file='' m_from='' m_to='' m_why='' m_equiv='' m_first=''
 while IFS= read -r line || [ -n "$line" ]; do
     case "$line" in '' | '#'*) continue ;; esac
     line=${line#"${line%%[![:space:]]*}"}
@@ -91,13 +93,14 @@ while IFS= read -r line || [ -n "$line" ]; do
     case "$key" in
     mutant)
         add_record
-        m_id=$value m_file='' m_from='' m_to='' m_why='' m_equiv=''
+        m_id=$value m_file='' m_from='' m_to='' m_why='' m_equiv='' m_first=''
         ;;
     file) m_file=$value ;;
     from) m_from=$value ;;
     to) m_to=$value ;;
     why) m_why=$value ;;
     equivalent) m_equiv=$value ;;
+    first) m_first=$value ;;
     *) die "$list: unknown key '$key'" ;;
     esac
 done <"$list"
@@ -150,15 +153,22 @@ cmake -S "$tree" -B "$build" "${generator[@]}" "${linker[@]}" -DCMAKE_BUILD_TYPE
 
 build_copy() { cmake --build "$build" --parallel "$jobs" >"$1" 2>&1; }
 
-# run_ctest LOG: ctest with the package tests left out, stopping at the first
-# failure, in a process group of its own that is killed after timeout_s.
-# Status 0 when every test passed, 124 on timeout, else ctest's.
+# build_tests LOG TEST,TEST...: only the library and those test programs (a
+# name that is not a program of the build fails it, and the caller builds
+# everything).
+build_tests() { cmake --build "$build" --parallel "$jobs" --target ${2//,/ } >"$1" 2>&1; }
+
+# run_ctest LOG [TEST,TEST...]: ctest with the package tests left out (or
+# only the tests named, none of them an error if missing), stopping at the
+# first failure, in a process group of its own that is killed after
+# timeout_s. Status 0 when every test passed, 124 on timeout, else ctest's.
 run_ctest()
 {
-    local log=$1 pid waited=0
+    local log=$1 pid waited=0 only=(--no-tests=error)
+    [ -z "${2:-}" ] || only=(-R "^(${2//,/|})\$" --no-tests=ignore)
     rm -f -- "$build/Testing/Temporary/CTestCostData.txt" # definition order
     setsid ctest --test-dir "$build" --parallel "$jobs" --label-exclude package \
-        --stop-on-failure --no-tests=error >"$log" 2>&1 &
+        --stop-on-failure "${only[@]}" >"$log" 2>&1 &
     pid=$!
     while kill -0 "$pid" 2>/dev/null; do
         if [ "$waited" -ge "$((timeout_s * 10))" ]; then
@@ -206,12 +216,19 @@ start=$SECONDS
 for i in "${selected[@]}"; do
     id=${ids[$i]} f=${files[$i]} log="$logs/${ids[$i]}.log"
     apply_mutant "$i"
-    if ! build_copy "$log.build"; then
-        restore_file "$f"
-        die "mutant $id does not compile (see $log.build)"
-    fi
     status=0
-    run_ctest "$log" || status=$?
+    # the tests that killed it last time, built and run alone first; then,
+    # if they all pass, everything
+    if [ -n "${firsts[$i]}" ] && build_tests "$log.build" "${firsts[$i]}"; then
+        run_ctest "$log" "${firsts[$i]}" || status=$?
+    fi
+    if [ "$status" -eq 0 ]; then
+        if ! build_copy "$log.build"; then
+            restore_file "$f"
+            die "mutant $id does not compile (see $log.build)"
+        fi
+        run_ctest "$log" || status=$?
+    fi
     restore_file "$f"
     if [ "$status" -eq 0 ]; then
         verdict="survived"

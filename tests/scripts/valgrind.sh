@@ -6,28 +6,31 @@
 # stepping on full-size scenes (6.5 minutes under valgrind on a 2-core AMD
 # EPYC, half the whole CI run); they are left to the sanitizer build, which
 # covers the same code, and the other programs here step with sleeping
-# grains too (the default). The programs run as many at a time as there are
-# cores.
+# grains too (the default). test_alloc_failure reruns its scenarios once per
+# allocation (215 s under valgrind, 40 % of the stage); it counts every
+# allocation and free itself, failing on any leak, and runs under
+# AddressSanitizer's leak checker in the sanitizer stage. The programs run
+# as many at a time as there are cores.
 #
 #   valgrind.sh BUILD_DIR
 set -euo pipefail
 build=$1
-skip=" test_scene test_stepsize_sweep test_sleep "
+skip=" test_scene test_stepsize_sweep test_sleep test_alloc_failure "
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # one program under memcheck: its verdict in BUILD/valgrind-NAME.result
 check_one()
 {
-    local program=$1 name log
+    local program=$1 name log start verdict=failed
     name=$(basename "$program")
     log="$build/valgrind-$name.log"
+    start=$SECONDS
     if valgrind -q --error-exitcode=99 --leak-check=full \
         --errors-for-leak-kinds=definite,indirect,possible \
         "$program" >"$log" 2>&1; then
-        echo ok >"$build/valgrind-$name.result"
-    else
-        echo failed >"$build/valgrind-$name.result"
+        verdict=ok
     fi
+    echo "$verdict $((SECONDS - start))" >"$build/valgrind-$name.result"
 }
 
 programs=()
@@ -55,8 +58,9 @@ wait
 failed=0
 for program in "${programs[@]}"; do
     name=$(basename "$program")
-    if [ "$(cat "$build/valgrind-$name.result" 2>/dev/null)" = ok ]; then
-        echo "valgrind: $name: no errors, no leaks"
+    read -r verdict seconds <"$build/valgrind-$name.result" || verdict=failed
+    if [ "$verdict" = ok ]; then
+        echo "valgrind: $name: no errors, no leaks (${seconds} s)"
     else
         echo "valgrind: $name: FAILED (see $build/valgrind-$name.log)"
         tail -n 40 "$build/valgrind-$name.log"
