@@ -24,33 +24,21 @@
 
 static const char *const model_names[] = {"auto", "axial", "planar"};
 
-/* pi, as the Y builder turns the branch angle into the chains' axes */
-static const double scene_pi = 3.14159265358979323846;
-
-/* The unit axes of the MC (-x), TBC and BBC of a Y of branch angle
- * alpha_deg, computed as grn_yjunction_add() lays them. */
-static void y_axes(double alpha_deg, double axes[GRN_YJUNCTION_CHAINS][2])
+/* The chains' unit axes as the simulation holds them (grn_sim_chain()):
+ * the directions grn_yjunction_add() laid the MC, TBC and BBC along. */
+static void y_axes(const grn_sim *sim, const grn_yjunction_layout *y,
+                   double axes[GRN_YJUNCTION_CHAINS][2])
 {
-    const double a = alpha_deg * (scene_pi / 180.0);
-    axes[GRN_YJUNCTION_MC][0] = -1.0;
-    axes[GRN_YJUNCTION_MC][1] = 0.0;
-    axes[GRN_YJUNCTION_TBC][0] = cos(a);
-    axes[GRN_YJUNCTION_TBC][1] = sin(a);
-    axes[GRN_YJUNCTION_BBC][0] = cos(a);
-    axes[GRN_YJUNCTION_BBC][1] = -sin(a);
+    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
+        grn_sim_chain(sim, y->chain[c], NULL, NULL, axes[c]);
 }
 
-/* Whether a layout holds what grn_yjunction_add() fills in: its size,
- * positive diameter and masses, chains of at least one grain, a law. */
+/* Whether a layout holds what grn_yjunction_add() fills in, by the Y
+ * builder's own check (grn_yjunction_grain() refuses any other layout). */
 static int layout_ok(const grn_yjunction_layout *y)
 {
-    if (!y || y->struct_size != sizeof *y || !grn__positive(y->diameter) ||
-        !grn__positive(y->junction_mass))
-        return 0;
-    for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++)
-        if (y->n[c] < 1 || !grn__positive(y->mass[c]))
-            return 0;
-    return y->law.type != NULL;
+    size_t junction;
+    return grn_yjunction_grain(y, GRN_YJUNCTION_MC, 0, &junction) == GRN_OK;
 }
 
 const char *grn_scene_model_name(grn_scene_model model)
@@ -214,7 +202,7 @@ static void setup_cross_contacts(run *x)
 {
     const grn_yjunction_layout *y = x->y;
     double axes[GRN_YJUNCTION_CHAINS][2];
-    y_axes(y->alpha_deg, axes);
+    y_axes(x->sim, y, axes);
     x->n_cross = 0;
     for (int c = 0; c < GRN_YJUNCTION_CHAINS; c++) {
         cross_contact cc = {y->junction, y->first[c],
@@ -255,7 +243,7 @@ static double wave_overlap(const run *x)
 {
     const grn_yjunction_layout *y = x->y;
     double axes[GRN_YJUNCTION_CHAINS][2], zmax = 0.0;
-    y_axes(y->alpha_deg, axes);
+    y_axes(x->sim, y, axes);
     for (size_t k = 0; k < x->roles.n_incident; k++) {
         grn_yjunction_chain c = x->roles.incident[k];
         const double s[2] = {y->diameter * axes[c][0], y->diameter * axes[c][1]};
