@@ -104,6 +104,18 @@ static inline int cli_positive(const char *s, double *out)
     return 0;
 }
 
+/* Option opt's value val as a finite number > 0 into *out: 0, or the
+ * usage status with the message naming opt, val and the rule. */
+static inline int cli_positive_option(const char *prog, const char *opt, const char *val,
+                                      const char *rule, double *out)
+{
+    if (!val)
+        return cli_missing_value(prog, opt, rule);
+    if (cli_positive(val, out) != 0)
+        return cli_bad_value(prog, opt, val, rule);
+    return 0;
+}
+
 /* A whole number in [lo, hi] (|lo|, |hi| < 2^63), written in decimal or as
  * a float that is one (1e6). */
 static inline int cli_whole(const char *s, double lo, double hi, double *out)

@@ -57,16 +57,6 @@ typedef struct options {
     "  -h, --help        print this help and exit\n"                                         \
     "\n" CLI_HELP_EXIT_STATUS
 
-/* Parse a number > 0 for option opt. */
-static int positive_value(const char *opt, const char *val, const char *rule, double *out)
-{
-    if (!val)
-        return cli_missing_value(PROG, opt, rule);
-    if (cli_positive(val, out) != 0)
-        return cli_bad_value(PROG, opt, val, rule);
-    return 0;
-}
-
 /* 0 to run, 1 after --help, or CLI_EXIT_USAGE. */
 static int parse_options(int argc, char **argv, options *o)
 {
@@ -86,15 +76,20 @@ static int parse_options(int argc, char **argv, options *o)
                 return cli_bad_value(PROG, a, val, "free grains must be a whole number from 1 to 1e5");
             o->n = (size_t)x;
         } else if (strcmp(a, "--F0") == 0) {
-            rc = positive_value(a, val, "a static force must be a finite number of newtons > 0", &o->f0);
+            rc = cli_positive_option(PROG, a, val, "a static force must be a finite number of newtons > 0",
+                                     &o->f0);
         } else if (strcmp(a, "--mass-ratio") == 0) {
-            rc = positive_value(a, val, "a mass ratio must be a finite number > 0", &o->mass_ratio);
+            rc = cli_positive_option(PROG, a, val, "a mass ratio must be a finite number > 0",
+                                     &o->mass_ratio);
         } else if (strcmp(a, "--E") == 0) {
-            rc = positive_value(a, val, "Young's modulus must be a finite number of pascals > 0", &o->mat.E);
+            rc = cli_positive_option(PROG, a, val, "Young's modulus must be a finite number of pascals > 0",
+                                     &o->mat.E);
         } else if (strcmp(a, "--density") == 0) {
-            rc = positive_value(a, val, "a density must be a finite number > 0", &o->mat.density);
+            rc = cli_positive_option(PROG, a, val, "a density must be a finite number > 0",
+                                     &o->mat.density);
         } else if (strcmp(a, "--d") == 0) {
-            rc = positive_value(a, val, "a diameter must be a finite number of metres > 0", &o->d);
+            rc = cli_positive_option(PROG, a, val, "a diameter must be a finite number of metres > 0",
+                                     &o->d);
         } else if (strcmp(a, "--nu") == 0) {
             if (!val)
                 return cli_missing_value(PROG, a, "a Poisson ratio in (-1, 0.5)");

@@ -91,15 +91,6 @@ typedef struct options {
     "  -h, --help        print this help and exit\n"                                         \
     "\n" CLI_HELP_EXIT_STATUS
 
-static int positive_value(const char *opt, const char *val, const char *rule, double *out)
-{
-    if (!val)
-        return cli_missing_value(PROG, opt, rule);
-    if (cli_positive(val, out) != 0)
-        return cli_bad_value(PROG, opt, val, rule);
-    return 0;
-}
-
 /* 0 to run, 1 after --help, or CLI_EXIT_USAGE. */
 static int parse_options(int argc, char **argv, options *o)
 {
@@ -128,19 +119,23 @@ static int parse_options(int argc, char **argv, options *o)
             else
                 return cli_bad_value(PROG, a, val, "must be linear or time");
         } else if (strcmp(a, "--F0") == 0) {
-            rc = positive_value(a, val, "a static force must be a finite number of newtons > 0", &o->f0);
+            rc = cli_positive_option(PROG, a, val, "a static force must be a finite number of newtons > 0",
+                                     &o->f0);
         } else if (strcmp(a, "--omega-ratio") == 0) {
-            rc = positive_value(a, val, "the frequency over the cutoff must be a finite number > 0",
+            rc = cli_positive_option(PROG, a, val, "the frequency over the cutoff must be a finite number > 0",
                                 &o->omega_ratio);
         } else if (strcmp(a, "--amplitude") == 0) {
-            rc = positive_value(a, val, "the amplitude over the static overlap must be a finite number > 0",
+            rc = cli_positive_option(PROG, a, val, "the amplitude over the static overlap must be a finite number > 0",
                                 &o->amplitude);
         } else if (strcmp(a, "--E") == 0) {
-            rc = positive_value(a, val, "Young's modulus must be a finite number of pascals > 0", &o->mat.E);
+            rc = cli_positive_option(PROG, a, val, "Young's modulus must be a finite number of pascals > 0",
+                                     &o->mat.E);
         } else if (strcmp(a, "--density") == 0) {
-            rc = positive_value(a, val, "a density must be a finite number > 0", &o->mat.density);
+            rc = cli_positive_option(PROG, a, val, "a density must be a finite number > 0",
+                                     &o->mat.density);
         } else if (strcmp(a, "--d") == 0) {
-            rc = positive_value(a, val, "a diameter must be a finite number of metres > 0", &o->d);
+            rc = cli_positive_option(PROG, a, val, "a diameter must be a finite number of metres > 0",
+                                     &o->d);
         } else if (strcmp(a, "--nu") == 0) {
             if (!val)
                 return cli_missing_value(PROG, a, "a Poisson ratio in (-1, 0.5)");
