@@ -1392,29 +1392,6 @@ int grn_sim_remove_observer(grn_sim *s, size_t id)
     return GRN_OK; /* the last error stays: a failed call's clean-up keeps its message */
 }
 
-/* The internal form: observers identified by their context. */
-int grn__sim_add_observer(grn_sim *s, int (*fn)(void *, const grn_sim *),
-                          void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
-                          void *ctx, size_t stride)
-{
-    grn_observer o = GRN_OBSERVER_INIT;
-    o.step = fn;
-    o.restart = restart;
-    o.destroy = destroy;
-    o.ctx = ctx;
-    o.stride = stride;
-    return grn__observers_add(&s->observers, &o, NULL);
-}
-
-void grn__sim_remove_observer(grn_sim *s, const void *ctx)
-{
-    for (size_t k = 0; k < s->observers.n; k++)
-        if (s->observers.list[k].spec.ctx == ctx) {
-            grn__observers_remove(&s->observers, s->observers.list[k].id);
-            return;
-        }
-}
-
 int grn_sim_contact_overlap(const grn_sim *s, size_t c, double *z)
 {
     if (!s || !z)

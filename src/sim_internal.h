@@ -323,12 +323,6 @@ static inline void grn__planar_rest(const grn_sim *s, const grn__run *r, size_t 
     *sy = *L * s->normal[2 * c + 1];
 }
 
-/* Attach / detach an internal observer (the Y scene's sampler). */
-int grn__sim_add_observer(grn_sim *sim, int (*fn)(void *, const grn_sim *),
-                          void (*restart)(void *, const grn_sim *), void (*destroy)(void *),
-                          void *ctx, size_t stride);
-void grn__sim_remove_observer(grn_sim *sim, const void *ctx);
-
 /* Stepping for modules of the core (events.c): set up for the current
  * state (GRN_OK or a status with the message set), one step of h, and the
  * end of a stepping call (sleeping grains brought up to date, checks). */
